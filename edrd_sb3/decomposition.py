@@ -1,0 +1,106 @@
+"""The EDRD reward decomposition as small pure functions (numpy in, numpy out).
+
+Notation: ``d`` is the discriminator's probability that an agent's (observation, action) comes
+from the expert, shape ``(n_teams, n_agents)``; ``team_reward`` is the team reward ``R`` of each
+team, shape ``(n_teams,)``. Paper eq. 18-20 write D as the probability of being the *agent*;
+with ``D_paper = 1 - d`` the paper's per-agent weight ``log D_paper`` becomes, up to the common
+sign that cancels in the ratio of eq. 20, ``zeta = -log(1 - d)``.
+"""
+
+from typing import Optional
+
+import numpy as np
+
+DEFAULT_EPS = 1e-6
+
+
+def clip_probabilities(d: np.ndarray, eps: float = DEFAULT_EPS) -> np.ndarray:
+    """Clip discriminator outputs to ``[eps, 1 - eps]`` so every log below is finite."""
+    return np.clip(np.asarray(d, dtype=np.float64), eps, 1.0 - eps)
+
+
+def expert_scores(d: np.ndarray, eps: float = DEFAULT_EPS) -> np.ndarray:
+    """``zeta = -log(1 - d)``: positive, increasing in how expert-like the agent is (paper eq. 16)."""
+    return -np.log1p(-clip_probabilities(d, eps))
+
+
+def blame_scores(d: np.ndarray, eps: float = DEFAULT_EPS) -> np.ndarray:
+    """``-log(d)``: positive, increasing in how *un*-expert-like the agent is (used for penalties)."""
+    return -np.log(clip_probabilities(d, eps))
+
+
+def normalize_weights(scores: np.ndarray, active: Optional[np.ndarray] = None) -> np.ndarray:
+    """
+    Turn non-negative scores of shape ``(n_teams, n_agents)`` into shares that sum to 1 per team.
+
+    Inactive agents get share 0; a team whose active scores are all 0 splits uniformly among its
+    active agents; a team without any active agent gets all-zero shares.
+    """
+    scores = np.asarray(scores, dtype=np.float64)
+    active = np.ones(scores.shape, dtype=bool) if active is None else np.asarray(active, dtype=bool)
+    scores = np.where(active, scores, 0.0)
+    total = scores.sum(axis=-1, keepdims=True)
+    n_active = active.sum(axis=-1, keepdims=True)
+    uniform = np.where(active, 1.0 / np.maximum(n_active, 1), 0.0)
+    safe_total = np.where(total > 0, total, 1.0)
+    return np.where(total > 0, scores / safe_total, uniform)
+
+
+def reward_shares(
+    d: np.ndarray,
+    team_reward: np.ndarray,
+    sign_aware: bool = True,
+    active: Optional[np.ndarray] = None,
+    eps: float = DEFAULT_EPS,
+) -> np.ndarray:
+    """
+    Share ``alpha_i`` of the team reward for every agent, shape ``(n_teams, n_agents)``.
+
+    :param sign_aware: for ``R >= 0`` the shares follow ``zeta`` (more expert-like, larger share).
+        For ``R < 0`` the shares follow the blame scores ``-log(d)`` so the least expert-like agent
+        carries most of the penalty. ``False`` reproduces paper eq. 20 literally for every sign.
+    """
+    d = np.asarray(d, dtype=np.float64)
+    credit = normalize_weights(expert_scores(d, eps), active)
+    if not sign_aware:
+        return credit
+    blame = normalize_weights(blame_scores(d, eps), active)
+    negative = np.asarray(team_reward, dtype=np.float64)[..., None] < 0
+    return np.where(negative, blame, credit)
+
+
+def decompose_rewards(
+    d: np.ndarray,
+    team_reward: np.ndarray,
+    sign_aware: bool = True,
+    bonus_coef: float = 0.0,
+    active: Optional[np.ndarray] = None,
+    eps: float = DEFAULT_EPS,
+) -> np.ndarray:
+    """
+    Per-agent rewards ``r_i = alpha_i * R (+ bonus_coef * zeta_i)``, shape ``(n_teams, n_agents)``.
+
+    With ``bonus_coef = 0`` the rewards of a team sum to its team reward (paper Assumption 1).
+    Inactive agents get 0.
+    """
+    team_reward = np.asarray(team_reward, dtype=np.float64)
+    rewards = reward_shares(d, team_reward, sign_aware, active, eps) * team_reward[..., None]
+    if bonus_coef:
+        bonus = bonus_coef * expert_scores(d, eps)
+        if active is not None:
+            bonus = np.where(active, bonus, 0.0)
+        rewards = rewards + bonus
+    return rewards
+
+
+def imitation_rewards(d: np.ndarray, active: Optional[np.ndarray] = None, eps: float = DEFAULT_EPS) -> np.ndarray:
+    """GAIL-style rewards ``r_i = zeta_i`` that ignore the team reward (the MAGAIL baseline)."""
+    rewards = expert_scores(d, eps)
+    return rewards if active is None else np.where(active, rewards, 0.0)
+
+
+def share_entropy(shares: np.ndarray) -> np.ndarray:
+    """Entropy of each team's shares (``log n`` when uniform, 0 when one agent takes all)."""
+    shares = np.asarray(shares, dtype=np.float64)
+    logs = np.log(np.where(shares > 0, shares, 1.0))
+    return -(shares * logs).sum(axis=-1)

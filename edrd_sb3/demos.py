@@ -1,0 +1,229 @@
+"""Expert demonstrations: one joint step of all agents per row, stored as a pickle-free ``.npz``.
+
+Arrays: ``obs`` ``[N, n_agents, *obs_shape]``, ``actions`` ``[N, n_agents, *act_shape]``,
+``episode`` ``[N]``; plus ``meta``, a JSON string (format version, env id and kwargs, agent names
+and types, space descriptions, expert kind, per-episode returns, the filter used, package version).
+"""
+
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional
+
+import numpy as np
+from gymnasium import spaces
+
+from edrd_sb3.version import __version__
+
+FORMAT_VERSION = 1
+REQUIRED_ARRAYS = ("obs", "actions", "episode", "meta")
+
+
+class DemonstrationError(ValueError):
+    """Demonstrations that do not fit the environment (or are malformed)."""
+
+
+def describe_space(space: spaces.Space) -> Dict[str, Any]:
+    """A JSON-friendly description of a gymnasium space, used to check demos against an env."""
+    if isinstance(space, spaces.Discrete):
+        return {"type": "Discrete", "n": int(space.n), "start": int(space.start)}
+    if isinstance(space, spaces.MultiDiscrete):
+        return {"type": "MultiDiscrete", "nvec": space.nvec.tolist()}
+    if isinstance(space, spaces.Box):
+        return {"type": "Box", "shape": list(space.shape), "dtype": str(space.dtype)}
+    raise DemonstrationError(
+        f"Unsupported space {space}: demonstrations support Box observations and Discrete, MultiDiscrete or Box actions."
+    )
+
+
+@dataclass
+class Demonstrations:
+    """
+    Expert demonstrations of a team.
+
+    :param obs: observations, ``[N, n_agents, *obs_shape]``
+    :param actions: actions, ``[N, n_agents, *act_shape]`` (integers for discrete spaces)
+    :param episode: index of the episode each row comes from, ``[N]``
+    :param meta: everything else (see module docstring)
+    """
+
+    obs: np.ndarray
+    actions: np.ndarray
+    episode: np.ndarray
+    meta: Dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        check_arrays(self.obs, self.actions, self.episode)
+
+    def __len__(self) -> int:
+        return len(self.obs)
+
+    @property
+    def n_agents(self) -> int:
+        return self.obs.shape[1]
+
+    def pairs_of_agents(self, agent_indices: List[int]) -> Dict[str, np.ndarray]:
+        """(obs, action) pairs of the given agents, flattened over time and agents."""
+        obs = self.obs[:, agent_indices].reshape(-1, *self.obs.shape[2:])
+        actions = self.actions[:, agent_indices].reshape(-1, *self.actions.shape[2:])
+        return {"obs": obs, "actions": actions}
+
+
+def check_arrays(obs: np.ndarray, actions: np.ndarray, episode: np.ndarray) -> None:
+    """Internal consistency: matching lengths, at least 2-d arrays, finite values."""
+    problems = []
+    if obs.ndim < 3:
+        problems.append(f"`obs` must be [N, n_agents, *obs_shape], got shape {obs.shape}")
+    if actions.ndim < 2:
+        problems.append(f"`actions` must be [N, n_agents, *act_shape], got shape {actions.shape}")
+    if episode.ndim != 1:
+        problems.append(f"`episode` must be [N], got shape {episode.shape}")
+    if not problems:
+        if not (len(obs) == len(actions) == len(episode)):
+            problems.append(f"lengths differ: obs {len(obs)}, actions {len(actions)}, episode {len(episode)}")
+        if obs.shape[1] != actions.shape[1]:
+            problems.append(f"obs has {obs.shape[1]} agents but actions has {actions.shape[1]}")
+        if len(obs) == 0:
+            problems.append("there are no demonstrations (N = 0)")
+    if not problems:
+        for name, arr in (("obs", obs), ("actions", actions)):
+            if np.issubdtype(arr.dtype, np.floating) and not np.isfinite(arr).all():
+                bad = int((~np.isfinite(arr)).reshape(len(arr), -1).any(axis=1).sum())
+                problems.append(f"`{name}` has NaN or inf values in {bad} rows; drop those rows or re-collect")
+    if problems:
+        raise DemonstrationError("Malformed demonstrations: " + "; ".join(problems) + ".")
+
+
+def validate_demonstrations(
+    demos: Demonstrations,
+    observation_space: spaces.Space,
+    action_space: spaces.Space,
+    n_agents: Optional[int] = None,
+    agent_names: Optional[List[str]] = None,
+) -> None:
+    """Check the demos against an env's (per-agent) spaces and agent count; list every mismatch."""
+    problems = []
+    if n_agents is not None and demos.n_agents != n_agents:
+        problems.append(f"the demos have {demos.n_agents} agents per step, the env has {n_agents}")
+    saved_names = demos.meta.get("agent_names")
+    if agent_names is not None and saved_names is not None and list(saved_names) != list(agent_names):
+        problems.append(f"agent names differ: demos {saved_names}, env {list(agent_names)}")
+    if not isinstance(observation_space, spaces.Box):
+        problems.append(f"observation space {observation_space} is not a Box (flatten it first)")
+    elif tuple(demos.obs.shape[2:]) != tuple(observation_space.shape):
+        problems.append(f"observation shape: demos {tuple(demos.obs.shape[2:])}, env {observation_space.shape}")
+    elif not np.can_cast(demos.obs.dtype, np.float64):
+        problems.append(f"observation dtype {demos.obs.dtype} is not numeric")
+    problems += _action_problems(demos.actions, action_space)
+    if problems:
+        raise DemonstrationError(
+            "The demonstrations do not match the environment: " + "; ".join(problems) + ". "
+            "Collect demonstrations on this env (python -m edrd_sb3.collect --env ...) or use matching env kwargs."
+        )
+
+
+def _action_problems(actions: np.ndarray, action_space: spaces.Space) -> List[str]:
+    act_shape = tuple(actions.shape[2:])
+    if isinstance(action_space, spaces.Discrete):
+        if act_shape != ():
+            return [f"action shape: demos {act_shape}, env Discrete needs () per agent"]
+        if not np.issubdtype(actions.dtype, np.integer):
+            return [f"discrete actions must be integers, got dtype {actions.dtype}"]
+        low, high = action_space.start, action_space.start + action_space.n - 1
+        if actions.min() < low or actions.max() > high:
+            return [f"actions range over [{actions.min()}, {actions.max()}], env allows [{low}, {high}]"]
+        return []
+    if isinstance(action_space, spaces.MultiDiscrete):
+        if act_shape != tuple(action_space.shape):
+            return [f"action shape: demos {act_shape}, env {action_space.shape}"]
+        if not np.issubdtype(actions.dtype, np.integer):
+            return [f"discrete actions must be integers, got dtype {actions.dtype}"]
+        if (actions < 0).any() or (actions >= action_space.nvec).any():
+            return [f"actions out of range for {action_space}"]
+        return []
+    if isinstance(action_space, spaces.Box):
+        if act_shape != tuple(action_space.shape):
+            return [f"action shape: demos {act_shape}, env {action_space.shape}"]
+        return []
+    return [f"unsupported action space {action_space}"]
+
+
+def save_demonstrations(path: str, demos: Demonstrations) -> str:
+    """Write ``demos`` to ``path`` (``.npz``) atomically: a crash never leaves a half-written file."""
+    path = os.fspath(path)
+    if not path.endswith(".npz"):
+        path += ".npz"
+    meta = {"format_version": FORMAT_VERSION, "package_version": __version__, **demos.meta}
+    directory = os.path.dirname(os.path.abspath(path))
+    os.makedirs(directory, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=directory, suffix=".npz.tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            np.savez_compressed(
+                f, obs=demos.obs, actions=demos.actions, episode=demos.episode, meta=np.array(json.dumps(meta))
+            )
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+    return path
+
+
+def load_demonstrations(path: str, env: Any = None) -> Demonstrations:
+    """
+    Load demonstrations saved by :func:`save_demonstrations` (never unpickles).
+
+    :param env: optional env to check them against: an SB3 VecEnv built by
+        :func:`edrd_sb3.make_vec_env`, a PettingZoo ParallelEnv or a registry name.
+    """
+    if not os.path.exists(path):
+        raise FileNotFoundError(
+            f"No demonstrations at {path!r}. Create them with: python -m edrd_sb3.collect --env <name> -o {path}"
+        )
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            missing = [k for k in REQUIRED_ARRAYS if k not in data.files]
+            if missing:
+                raise DemonstrationError(f"{path!r} lacks the arrays {missing}; it was not written by save_demonstrations.")
+            arrays = {k: data[k] for k in REQUIRED_ARRAYS}
+    except ValueError as e:
+        if isinstance(e, DemonstrationError):
+            raise
+        raise DemonstrationError(f"{path!r} is not a demonstrations file readable without pickle: {e}") from e
+    meta = json.loads(str(arrays["meta"]))
+    if meta.get("format_version", 0) > FORMAT_VERSION:
+        raise DemonstrationError(
+            f"{path!r} uses format version {meta['format_version']}; this edrd_sb3 reads up to {FORMAT_VERSION}. Upgrade edrd_sb3."
+        )
+    demos = Demonstrations(arrays["obs"], arrays["actions"], arrays["episode"], meta)
+    if env is not None:
+        validate_against_env(demos, env)
+    return demos
+
+
+def validate_against_env(demos: Demonstrations, env: Any) -> None:
+    """Check ``demos`` against a VecEnv (with a layout), a PettingZoo ParallelEnv or a registry name."""
+    from pettingzoo.utils.env import ParallelEnv
+
+    from edrd_sb3.envs.registry import make_parallel_env
+    from edrd_sb3.vec_env import PettingZooVecEnv, find_wrapper
+
+    if isinstance(env, str):
+        env = make_parallel_env(env)
+    if isinstance(env, ParallelEnv):
+        first = env.possible_agents[0]
+        validate_demonstrations(
+            demos, env.observation_space(first), env.action_space(first), len(env.possible_agents), env.possible_agents
+        )
+        return
+    base = find_wrapper(env, PettingZooVecEnv)
+    layout = getattr(base, "layout", None)
+    validate_demonstrations(
+        demos,
+        env.observation_space,
+        env.action_space,
+        None if layout is None else layout.n_agents,
+        None if layout is None else list(layout.agent_names),
+    )

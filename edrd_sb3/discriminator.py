@@ -1,0 +1,196 @@
+"""Discriminators D_k(o, a) -> (0, 1): probability that an (observation, action) is the expert's.
+
+One network per agent type (homogeneous agents share one, paper §4). Inputs are the observation
+(normalised with the demonstrations' fixed statistics) concatenated with the one-hot (discrete)
+or normalised (Box) action.
+"""
+
+import os
+import tempfile
+from typing import Dict, List, Sequence
+
+import numpy as np
+import torch as th
+from gymnasium import spaces
+from torch import nn
+
+LOSSES = ("least_squares", "bce")
+
+
+def action_features(actions: np.ndarray, action_space: spaces.Space) -> np.ndarray:
+    """One-hot for Discrete/MultiDiscrete, raw floats for Box; shape ``(batch, action_dim)``."""
+    actions = np.asarray(actions)
+    if isinstance(action_space, spaces.Discrete):
+        idx = actions.reshape(-1).astype(np.int64) - int(action_space.start)
+        return np.eye(int(action_space.n), dtype=np.float32)[idx]
+    if isinstance(action_space, spaces.MultiDiscrete):
+        parts = [np.eye(int(n), dtype=np.float32)[actions[:, i].astype(np.int64)] for i, n in enumerate(action_space.nvec)]
+        return np.concatenate(parts, axis=1)
+    if isinstance(action_space, spaces.Box):
+        return actions.reshape(len(actions), -1).astype(np.float32)
+    raise TypeError(f"Unsupported action space {action_space} for the discriminator.")
+
+
+def feature_statistics(features: np.ndarray, min_std: float = 1e-2) -> Dict[str, np.ndarray]:
+    """Mean and std (floored) of expert features, used to normalise every discriminator input."""
+    return {"mean": features.mean(axis=0).astype(np.float32), "std": np.maximum(features.std(axis=0), min_std).astype(np.float32)}
+
+
+class Discriminator:
+    """
+    The set of discriminators of one team and their optimiser.
+
+    :param observation_space: per-agent observation space (a Box)
+    :param action_space: per-agent action space
+    :param expert_obs_by_type: expert observations of each agent type (index = type id), used for
+        the fixed input normalisation
+    :param expert_actions_by_type: the matching expert actions
+    :param net_arch: hidden layer sizes
+    :param learning_rate: Adam learning rate
+    :param loss: ``"least_squares"`` (paper §4: expert -> 1, agent -> 0) or ``"bce"`` (eq. 15)
+    :param max_grad_norm: gradient clipping
+    :param device: torch device
+    """
+
+    def __init__(
+        self,
+        observation_space: spaces.Box,
+        action_space: spaces.Space,
+        expert_obs_by_type: Sequence[np.ndarray],
+        expert_actions_by_type: Sequence[np.ndarray],
+        net_arch: Sequence[int] = (64, 64),
+        learning_rate: float = 3e-4,
+        loss: str = "least_squares",
+        max_grad_norm: float = 1.0,
+        device: str = "cpu",
+    ):
+        if loss not in LOSSES:
+            raise ValueError(f"Unknown discriminator loss {loss!r}; choose one of {LOSSES}.")
+        if not isinstance(observation_space, spaces.Box):
+            raise TypeError(f"The discriminator needs a Box observation space, got {observation_space}.")
+        self.observation_space = observation_space
+        self.action_space = action_space
+        self.loss = loss
+        self.max_grad_norm = max_grad_norm
+        self.device = th.device(device)
+        self.n_types = len(expert_obs_by_type)
+        stats = [
+            feature_statistics(self._raw_features(obs, act)) for obs, act in zip(expert_obs_by_type, expert_actions_by_type)
+        ]
+        self.mean = th.as_tensor(np.stack([s["mean"] for s in stats]), device=self.device)
+        self.std = th.as_tensor(np.stack([s["std"] for s in stats]), device=self.device)
+        in_dim = self.mean.shape[1]
+        self.networks = nn.ModuleList([self._make_network(in_dim, net_arch) for _ in range(self.n_types)]).to(self.device)
+        self.optimizer = th.optim.Adam(self.networks.parameters(), lr=learning_rate)
+
+    @staticmethod
+    def _make_network(in_dim: int, net_arch: Sequence[int]) -> nn.Module:
+        layers: List[nn.Module] = []
+        for size in net_arch:
+            layers += [nn.Linear(in_dim, size), nn.Tanh()]
+            in_dim = size
+        layers.append(nn.Linear(in_dim, 1))
+        return nn.Sequential(*layers)
+
+    def _raw_features(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        obs = np.asarray(obs, dtype=np.float32).reshape(len(obs), -1)
+        return np.concatenate([obs, action_features(actions, self.action_space)], axis=1)
+
+    def features(self, obs: np.ndarray, actions: np.ndarray, type_id: int) -> th.Tensor:
+        """Normalised network input for agents of type ``type_id``."""
+        raw = th.as_tensor(self._raw_features(obs, actions), device=self.device)
+        return (raw - self.mean[type_id]) / self.std[type_id]
+
+    def logits(self, obs: np.ndarray, actions: np.ndarray, type_id: int) -> th.Tensor:
+        return self.networks[type_id](self.features(obs, actions, type_id)).squeeze(-1)
+
+    def predict_proba(self, obs: np.ndarray, actions: np.ndarray, type_ids: np.ndarray) -> np.ndarray:
+        """D for every row, routing each row to the network of its agent type. Shape ``(batch,)``."""
+        type_ids = np.asarray(type_ids)
+        out = np.empty(len(obs), dtype=np.float64)
+        with th.no_grad():
+            for type_id in np.unique(type_ids):
+                rows = type_ids == type_id
+                out[rows] = th.sigmoid(self.logits(obs[rows], actions[rows], int(type_id))).cpu().numpy()
+        return out
+
+    def train_step(
+        self,
+        type_id: int,
+        agent_obs: np.ndarray,
+        agent_actions: np.ndarray,
+        expert_obs: np.ndarray,
+        expert_actions: np.ndarray,
+    ) -> Dict[str, float]:
+        """One gradient step on a batch of agent and expert pairs; returns loss and accuracies."""
+        network = self.networks[type_id]
+        network.train()
+        agent_logits = self.logits(agent_obs, agent_actions, type_id)
+        expert_logits = self.logits(expert_obs, expert_actions, type_id)
+        if self.loss == "least_squares":
+            d_agent, d_expert = th.sigmoid(agent_logits), th.sigmoid(expert_logits)
+            loss = (d_expert - 1.0).pow(2).mean() + d_agent.pow(2).mean()
+        else:
+            bce = nn.functional.binary_cross_entropy_with_logits
+            loss = bce(expert_logits, th.ones_like(expert_logits)) + bce(agent_logits, th.zeros_like(agent_logits))
+        if not th.isfinite(loss):
+            raise FloatingPointError(
+                "The discriminator loss became NaN/inf: lower the discriminator learning rate, or check the "
+                "agent observations for NaN/inf values."
+            )
+        self.optimizer.zero_grad()
+        loss.backward()
+        nn.utils.clip_grad_norm_(network.parameters(), self.max_grad_norm)
+        self.optimizer.step()
+        with th.no_grad():
+            d_agent, d_expert = th.sigmoid(agent_logits), th.sigmoid(expert_logits)
+        return {
+            "loss": float(loss.item()),
+            "expert_accuracy": float((d_expert > 0.5).float().mean().item()),
+            "agent_accuracy": float((d_agent < 0.5).float().mean().item()),
+            "d_expert": float(d_expert.mean().item()),
+            "d_agent": float(d_agent.mean().item()),
+        }
+
+    def set_learning_rate(self, learning_rate: float) -> None:
+        for group in self.optimizer.param_groups:
+            group["lr"] = learning_rate
+
+    # -- persistence -------------------------------------------------------------------------------
+    def state_dict(self) -> Dict[str, object]:
+        return {
+            "networks": self.networks.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "mean": self.mean.cpu(),
+            "std": self.std.cpu(),
+            "loss": self.loss,
+        }
+
+    def load_state_dict(self, state: Dict[str, object]) -> None:
+        if tuple(state["mean"].shape) != tuple(self.mean.shape):
+            raise ValueError(
+                f"Saved discriminator has inputs {tuple(state['mean'].shape)} (types x features), this one "
+                f"{tuple(self.mean.shape)}: it was trained on another env or action space."
+            )
+        self.networks.load_state_dict(state["networks"])
+        self.optimizer.load_state_dict(state["optimizer"])
+        self.mean = state["mean"].to(self.device)
+        self.std = state["std"].to(self.device)
+
+    def save(self, path: str) -> None:
+        """Save networks, optimiser and normalisation atomically (write, then rename)."""
+        directory = os.path.dirname(os.path.abspath(path))
+        os.makedirs(directory, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=directory, suffix=".pt.tmp")
+        os.close(fd)
+        try:
+            th.save(self.state_dict(), tmp)
+            os.replace(tmp, path)
+        finally:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+
+    def load(self, path: str) -> None:
+        """Restore a state saved by :meth:`save` (loaded with ``weights_only=True``)."""
+        self.load_state_dict(th.load(path, map_location=self.device, weights_only=True))
+

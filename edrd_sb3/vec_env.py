@@ -1,0 +1,237 @@
+"""PettingZoo -> SuperSuit -> SB3 VecEnv, with the SuperSuit traps fixed (DESIGN §6).
+
+SuperSuit's own ``base_class="stable_baselines3"`` wrapper returns uint8 dones, drops truncations
+(so PPO never bootstraps at the time limit), has no working ``seed`` and refuses ``get_attr``.
+:class:`PettingZooVecEnv` replaces it on top of SuperSuit's vectorised env, and
+:class:`TeamVecMonitor` records one episode per team (not one per agent slot).
+"""
+
+import time
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+from stable_baselines3.common.monitor import ResultsWriter
+from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
+from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvObs, VecEnvStepReturn
+
+from edrd_sb3.envs.registry import EnvLike, make_parallel_env
+from edrd_sb3.layout import TeamLayout
+
+
+def team_rewards(rewards: np.ndarray, layout: TeamLayout, reduce: str = "mean") -> np.ndarray:
+    """
+    The team reward R of every team from the per-slot rewards, shape ``(n_teams,)``.
+
+    :param reduce: ``"mean"`` (equals the shared reward when every agent of a team gets the same one,
+        as in MPE with ``local_ratio=0``) or ``"sum"`` (for envs that split the team reward already).
+    """
+    per_team = layout.to_teams(np.asarray(rewards, dtype=np.float64))
+    if reduce == "mean":
+        return per_team.mean(axis=1)
+    if reduce == "sum":
+        return per_team.sum(axis=1)
+    raise ValueError(f"Unknown team reward reduction {reduce!r}; use 'mean' or 'sum'.")
+
+
+class PettingZooVecEnv(VecEnv):
+    """
+    SB3 ``VecEnv`` over SuperSuit's ``concat_vec_envs_v1(..., base_class="gymnasium")``.
+
+    Dones are bool, a time-limit cut-off is reported as ``info["TimeLimit.truncated"]`` (with
+    ``terminal_observation``) so SB3 bootstraps there, ``seed`` works (env copy ``k`` gets
+    ``seed + k``, also with subprocess copies) and ``get_attr``/``env_method`` reach the
+    PettingZoo env of each slot's copy (in-process copies only).
+
+    :param venv: SuperSuit's gymnasium-style vectorised env
+    :param layout: slot layout of ``venv``
+    """
+
+    def __init__(self, venv: Any, layout: TeamLayout):
+        if venv.num_envs != layout.num_envs:
+            raise ValueError(f"The env has {venv.num_envs} slots but the layout describes {layout.num_envs}.")
+        self.venv = venv
+        self.layout = layout
+        self.render_mode = getattr(venv, "render_mode", None)
+        super().__init__(venv.num_envs, venv.observation_space, venv.action_space)
+        self._team_seed: Optional[int] = None
+
+    # -- seeding and reset -------------------------------------------------------------------------
+    def seed(self, seed: Optional[int] = None) -> Sequence[Optional[int]]:
+        """Seed the next reset: env copy ``k`` gets ``seed + k``. Returns the seed of every slot."""
+        self._team_seed = None if seed is None else int(seed)
+        if seed is None:
+            return [None] * self.num_envs
+        return [int(seed) + int(team) for team in self.layout.slot_team]
+
+    def reset(self) -> VecEnvObs:
+        seed, self._team_seed = self._team_seed, None
+        if seed is not None and hasattr(self.venv, "pipes"):
+            obs, infos = self._reset_subprocesses(seed)
+        else:
+            obs, infos = self.venv.reset(seed=seed)
+        self.reset_infos = list(infos)
+        return obs
+
+    def _reset_subprocesses(self, seed: int) -> Tuple[np.ndarray, List[Dict[str, Any]]]:
+        # SuperSuit seeds worker i with seed + i and its copies j with seed + i + j, so copies of
+        # different workers collide. Send each worker the seed of its first copy instead.
+        import copy
+
+        starts = self.venv.idx_starts
+        for i, pipe in enumerate(self.venv.pipes):
+            pipe.send(("reset", (seed + starts[i] // self.layout.n_agents, None)))
+        infos = self.venv._receive_info()
+        return np.array(self.venv.observations_buffers, copy=True), copy.deepcopy(infos)
+
+    # -- stepping ----------------------------------------------------------------------------------
+    def step_async(self, actions: np.ndarray) -> None:
+        self.venv.step_async(actions)
+
+    def step_wait(self) -> VecEnvStepReturn:
+        obs, rewards, terminations, truncations, infos = self.venv.step_wait()
+        terminations = np.asarray(terminations, dtype=bool)
+        truncations = np.asarray(truncations, dtype=bool)
+        dones = terminations | truncations
+        infos = list(infos)
+        for slot in np.flatnonzero(dones):
+            infos[slot]["TimeLimit.truncated"] = bool(truncations[slot] and not terminations[slot])
+        return obs, np.asarray(rewards, dtype=np.float32), dones, infos
+
+    # -- attributes --------------------------------------------------------------------------------
+    def _copy_envs(self, indices: VecEnvIndices) -> List[Any]:
+        if not hasattr(self.venv, "vec_envs"):
+            raise AttributeError(
+                "get_attr/set_attr/env_method are only available with in-process copies (num_cpus=0 or 1)."
+            )
+        copies = [markov_env.par_env for markov_env in self.venv.vec_envs]
+        return [copies[self.layout.slot_team[i]] for i in self._get_indices(indices)]
+
+    def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> List[Any]:
+        if attr_name == "render_mode":
+            return [self.render_mode for _ in self._get_indices(indices)]
+        return [getattr(env.unwrapped, attr_name) for env in self._copy_envs(indices)]
+
+    def set_attr(self, attr_name: str, value: Any, indices: VecEnvIndices = None) -> None:
+        for env in self._copy_envs(indices):
+            setattr(env.unwrapped, attr_name, value)
+
+    def env_method(self, method_name: str, *method_args, indices: VecEnvIndices = None, **method_kwargs) -> List[Any]:
+        return [getattr(env.unwrapped, method_name)(*method_args, **method_kwargs) for env in self._copy_envs(indices)]
+
+    def env_is_wrapped(self, wrapper_class: Any, indices: VecEnvIndices = None) -> List[bool]:
+        return [False for _ in self._get_indices(indices)]
+
+    def copy_env(self, team: int) -> Any:
+        """The PettingZoo env behind team ``team`` (in-process copies only)."""
+        return self._copy_envs([team * self.layout.n_agents])[0]
+
+    def render(self, mode: Optional[str] = None) -> Optional[np.ndarray]:
+        return self.venv.render()
+
+    def close(self) -> None:
+        self.venv.close()
+
+
+class TeamVecMonitor(VecEnvWrapper):
+    """
+    Like SB3's ``VecMonitor`` but one episode per *team*: at the end of a team's episode the first
+    slot of the team gets ``info["episode"] = {"r": team return, "l": length, "t": time}``, where the
+    team return sums the team reward R (see :func:`team_rewards`) over the episode. So
+    ``rollout/ep_rew_mean`` and the monitor CSV report the true team return, once per team.
+
+    :param venv: a VecEnv with a ``layout`` (see :func:`make_vec_env`)
+    :param filename: where to write the monitor CSV (``None`` for no file)
+    :param team_reward: how slot rewards make the team reward (``"mean"`` or ``"sum"``)
+    """
+
+    def __init__(self, venv: VecEnv, layout: TeamLayout, filename: Optional[str] = None, team_reward: str = "mean"):
+        super().__init__(venv)
+        self.layout = layout
+        self.team_reward = team_reward
+        self.t_start = time.time()
+        self.results_writer = None
+        if filename is not None:
+            self.results_writer = ResultsWriter(filename, header={"t_start": self.t_start, "env_id": "team"})
+        self.episode_returns = np.zeros(layout.n_teams, dtype=np.float64)
+        self.episode_lengths = np.zeros(layout.n_teams, dtype=np.int64)
+        self.episode_count = 0
+
+    def reset(self) -> VecEnvObs:
+        obs = self.venv.reset()
+        self.episode_returns[:] = 0.0
+        self.episode_lengths[:] = 0
+        return obs
+
+    def step_wait(self) -> VecEnvStepReturn:
+        obs, rewards, dones, infos = self.venv.step_wait()
+        self.episode_returns += team_rewards(rewards, self.layout, self.team_reward)
+        self.episode_lengths += 1
+        team_done = self.layout.to_teams(np.asarray(dones, dtype=bool)).all(axis=1)
+        for team in np.flatnonzero(team_done):
+            episode = {
+                "r": float(self.episode_returns[team]),
+                "l": int(self.episode_lengths[team]),
+                "t": round(time.time() - self.t_start, 6),
+            }
+            infos[team * self.layout.n_agents]["episode"] = episode
+            if self.results_writer is not None:
+                self.results_writer.write_row(episode)
+            self.episode_count += 1
+        self.episode_returns[team_done] = 0.0
+        self.episode_lengths[team_done] = 0
+        return obs, rewards, dones, infos
+
+    def close(self) -> None:
+        if self.results_writer is not None:
+            self.results_writer.close()
+        return self.venv.close()
+
+
+def make_vec_env(
+    env: EnvLike,
+    n_envs: int = 8,
+    seed: Optional[int] = None,
+    env_kwargs: Optional[Dict[str, Any]] = None,
+    num_cpus: int = 0,
+    agent_types: Optional[Sequence[str]] = None,
+    monitor: bool = True,
+    monitor_file: Optional[str] = None,
+    team_reward: str = "mean",
+) -> Tuple[VecEnv, TeamLayout]:
+    """
+    Build a parameter-shared SB3 VecEnv from a PettingZoo ParallelEnv.
+
+    :param env: registry name (see :func:`edrd_sb3.envs.list_envs`), ``ParallelEnv`` or factory
+    :param n_envs: number of env copies (teams); the VecEnv has ``n_envs * n_agents`` slots
+    :param seed: seed of the first reset (copy ``k`` gets ``seed + k``)
+    :param env_kwargs: overrides of the registered defaults
+    :param num_cpus: run copies in that many subprocesses (0 or 1: in this process)
+    :param agent_types: type of each agent (default: agent name without its index)
+    :param monitor: wrap in :class:`TeamVecMonitor` (true team return per team episode)
+    :param monitor_file: monitor CSV path (with ``monitor=True``)
+    :param team_reward: how slot rewards combine into the team reward, ``"mean"`` or ``"sum"``
+    :return: the VecEnv and its :class:`TeamLayout`
+    """
+    import supersuit as ss
+
+    if n_envs < 1:
+        raise ValueError(f"n_envs must be at least 1, got {n_envs}.")
+    par_env = make_parallel_env(env, env_kwargs)
+    layout = TeamLayout(tuple(par_env.possible_agents), n_envs * len(par_env.possible_agents), tuple(agent_types or ()))
+    markov_env = ss.pettingzoo_env_to_vec_env_v1(par_env)
+    concat = ss.concat_vec_envs_v1(markov_env, n_envs, num_cpus=num_cpus, base_class="gymnasium")
+    venv: VecEnv = PettingZooVecEnv(concat, layout)
+    if monitor:
+        venv = TeamVecMonitor(venv, layout, filename=monitor_file, team_reward=team_reward)
+    if seed is not None:
+        venv.seed(seed)
+    return venv, layout
+
+
+def find_wrapper(venv: Any, wrapper_class: type) -> Optional[Any]:
+    """The first ``wrapper_class`` instance in ``venv``'s chain of ``.venv`` wrappers, or ``None``."""
+    while venv is not None:
+        if isinstance(venv, wrapper_class):
+            return venv
+        venv = getattr(venv, "venv", None)
+    return None
