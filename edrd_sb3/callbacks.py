@@ -1,6 +1,5 @@
 """``EDRDCallback``: trains the discriminator(s) on each rollout's pairs against the demonstrations."""
 
-import os
 from collections import defaultdict
 from typing import Dict, List, Optional
 
@@ -129,5 +128,4 @@ class EDRDCallback(BaseCallback):
     def save(self, path: str) -> None:
         """Save the discriminator state (networks, optimiser, normalisation) to ``path``."""
         assert self.wrapper is not None, "The callback is not attached to a model yet."
-        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
         self.wrapper.discriminator.save(path)

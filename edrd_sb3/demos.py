@@ -7,13 +7,13 @@ and types, space descriptions, expert kind, per-episode returns, the filter used
 
 import json
 import os
-import tempfile
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional
 
 import numpy as np
 from gymnasium import spaces
 
+from edrd_sb3.atomic import atomic_path
 from edrd_sb3.version import __version__
 
 FORMAT_VERSION = 1
@@ -155,19 +155,10 @@ def save_demonstrations(path: str, demos: Demonstrations) -> str:
     if not path.endswith(".npz"):
         path += ".npz"
     meta = {"format_version": FORMAT_VERSION, "package_version": __version__, **demos.meta}
-    directory = os.path.dirname(os.path.abspath(path))
-    os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=directory, suffix=".npz.tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            np.savez_compressed(
-                f, obs=demos.obs, actions=demos.actions, episode=demos.episode, meta=np.array(json.dumps(meta))
-            )
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
+    with atomic_path(path, suffix=".npz") as tmp:
+        np.savez_compressed(
+            tmp, obs=demos.obs, actions=demos.actions, episode=demos.episode, meta=np.array(json.dumps(meta))
+        )
     return path
 
 

@@ -5,14 +5,14 @@ One network per agent type (homogeneous agents share one, paper §4). Inputs are
 or normalised (Box) action.
 """
 
-import os
-import tempfile
 from typing import Dict, List, Sequence
 
 import numpy as np
 import torch as th
 from gymnasium import spaces
 from torch import nn
+
+from edrd_sb3.atomic import atomic_path
 
 LOSSES = ("least_squares", "bce")
 
@@ -179,16 +179,8 @@ class Discriminator:
 
     def save(self, path: str) -> None:
         """Save networks, optimiser and normalisation atomically (write, then rename)."""
-        directory = os.path.dirname(os.path.abspath(path))
-        os.makedirs(directory, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=directory, suffix=".pt.tmp")
-        os.close(fd)
-        try:
+        with atomic_path(path, suffix=".pt") as tmp:
             th.save(self.state_dict(), tmp)
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.remove(tmp)
 
     def load(self, path: str) -> None:
         """Restore a state saved by :meth:`save` (loaded with ``weights_only=True``)."""
