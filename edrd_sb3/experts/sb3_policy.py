@@ -137,9 +137,9 @@ def check_team_spaces(model: BaseAlgorithm, env: ParallelEnv) -> None:
         ):
             if not _same_space(model_space, env_space):
                 raise ValueError(
-                    f"The model's {kind} space {model_space} does not match agent {agent!r}'s {kind} space "
-                    f"{env_space}. Use the env the model was trained on (built with "
-                    "edrd_sb3.envs.make_parallel_env, which pads heterogeneous agents)."
+                    f"The model's {kind} space is {model_space} but agent {agent!r} of the env has {env_space}. "
+                    "Use the env the model was trained on (built with edrd_sb3.envs.make_parallel_env, "
+                    "which pads heterogeneous agents)."
                 )
 
 
