@@ -162,6 +162,7 @@ class _Grid:
         self.starts = [self.flat(c) for c in starts]
         self.goals = [self.flat(c) for c in goals]
         # Per agent: h (padded, -1 = blocked/unreachable) as a list for fast scalar indexing.
+        self.fit: List[List[int]] = []  # set by plan_paths when a formation guides the search
         self.h: List[List[int]] = [np.pad(np.asarray(h, dtype=np.int64), 1, constant_values=-1).ravel().tolist() for h in heuristics]
         for i, (s, h) in enumerate(zip(self.starts, self.h)):
             if h[s] < 0:
@@ -203,17 +204,55 @@ class _ConflictTable:
         return n
 
 
-def _formation_slots(grid: _Grid, agent: int, paths: Sequence[Optional[List[int]]], formation) -> Optional[np.ndarray]:
-    """Per time step, the (row, col) where ``agent`` would complete the formation of the others."""
-    others = [j for j, p in enumerate(paths) if p and j != agent]
-    if formation is None or not others:
-        return None
-    horizon = max(len(paths[j]) for j in others)
-    slots = np.zeros((horizon, 2))
-    for j in others:
-        cells = np.array([grid.cell(c) for c in paths[j]] + [grid.cell(paths[j][-1])] * (horizon - len(paths[j])))
-        slots += cells - np.asarray(formation[j])
-    return slots / len(others) + np.asarray(formation[agent])
+def _formation_fit(free: np.ndarray, formation: Sequence[Cell]) -> List[List[int]]:
+    """Per agent and padded flat cell: how many formation slots are blocked when the agent stands there."""
+    offsets = np.asarray(formation, dtype=np.int64)
+    reach = int(np.abs(offsets[:, None, :] - offsets[None, :, :]).max())
+    blocked = np.pad(~free, reach + 1, constant_values=True).astype(np.int64)
+    height, width = free.shape
+    fits = []
+    for i in range(len(offsets)):
+        fit = np.zeros((height + 2, width + 2), dtype=np.int64)
+        for j in range(len(offsets)):
+            if j != i:
+                dr, dc = offsets[j] - offsets[i]
+                fit += blocked[reach + dr : reach + dr + height + 2, reach + dc : reach + dc + width + 2]
+        fits.append(fit.ravel().tolist())
+    return fits
+
+
+class _Guide:
+    """
+    The formation tie-break of one low-level search: the number of formation slots blocked around a
+    cell, plus the Manhattan distance to the cell that completes the other agents' formation at
+    that time (when other paths are known).
+    """
+
+    def __init__(self, grid: _Grid, agent: int, paths: Sequence[Optional[List[int]]], formation: Sequence[Cell]) -> None:
+        self.fit = grid.fit[agent]
+        self.padded_width = grid.padded_width
+        self.slots: Optional[List[Tuple[float, float]]] = None
+        others = [j for j, p in enumerate(paths) if p and j != agent]
+        if others:
+            horizon = max(len(paths[j]) for j in others)
+            slots = np.zeros((horizon, 2))
+            for j in others:
+                path = paths[j] + [paths[j][-1]] * (horizon - len(paths[j]))
+                slots += np.array([grid.cell(c) for c in path]) - np.asarray(formation[j])
+            # +1: compare with padded (row, col)
+            self.slots = [tuple(s) for s in (slots / len(others) + np.asarray(formation[agent]) + 1).tolist()]
+
+    def deviation(self, cell: int, t: int) -> float:
+        dev = float(self.fit[cell])
+        if self.slots is not None:
+            row, col = divmod(cell, self.padded_width)
+            slot_row, slot_col = self.slots[min(t, len(self.slots) - 1)]
+            dev += abs(row - slot_row) + abs(col - slot_col)
+        return dev
+
+
+def _guide(grid: _Grid, agent: int, paths: Sequence[Optional[List[int]]], formation) -> Optional[_Guide]:
+    return None if formation is None else _Guide(grid, agent, paths, formation)
 
 
 def _low_level(
@@ -223,25 +262,35 @@ def _low_level(
     table: Optional[_ConflictTable],
     w: float,
     budget: _Budget,
-    slots: Optional[np.ndarray] = None,
+    guide: Optional[_Guide] = None,
 ) -> Tuple[List[int], int]:
     """
     Focal space-time A* for one agent. Focal = open nodes with ``f <= w * f_min``, ordered by
-    (conflicts with ``table``, f, deeper first, distance to the formation slot).
+    (conflicts with ``table``, f, deeper first, formation deviation from ``guide``).
+
+    After the last time any constraint or other agent's move refers to, the world is static, so
+    states later than that are merged per cell: the search space is finite and an infeasible
+    constraint set ends in :class:`_NoPath` instead of searching for ever.
 
     :return: the path (padded flat cells, one per time step) and the lower bound ``f_min``
     """
     h = grid.h[agent]
     start, goal, n_cells = grid.starts[agent], grid.goals[agent], grid.n_cells
     vertex, edges, blocked_from = constraints.vertex, constraints.edges, constraints.blocked_from
-    goal_last = max([k // n_cells for k in vertex if k % n_cells == goal], default=-1)
     if goal in blocked_from:
-        raise _OverBudget  # another agent parks on our goal for ever: no solution under these constraints
+        raise _NoPath  # another agent parks on our goal for ever
+    goal_last = max([k // n_cells for k in vertex if k % n_cells == goal], default=-1)
+    static_after = 1 + max(
+        max([k // n_cells for k in vertex], default=0),
+        max([e[0] for e in edges], default=0),
+        max(blocked_from.values(), default=0),
+        table.last_time if table is not None else 0,
+    )
     counter = itertools.count()
     focal: List[tuple] = []
-    pending: Dict[int, List[tuple]] = defaultdict(list)  # f -> nodes outside the focal bound
+    pending: Dict[int, List[tuple]] = defaultdict(list)  # f -> open nodes above the focal bound
     f_count: Dict[int, int] = defaultdict(int)  # f -> open nodes
-    best: Dict[int, int] = {start: 0}  # state key (t * n_cells + cell) -> fewest conflicts seen
+    best: Dict[int, int] = {start: 0}  # state key -> fewest conflicts seen
     parent: Dict[int, int] = {}
     closed: Set[int] = set()
     f_min = h[start]
@@ -250,7 +299,7 @@ def _low_level(
 
     def push(conflicts: int, f: int, t: int, cell: int) -> None:
         nonlocal n_open
-        dev = 0.0 if slots is None else _slot_distance(grid, cell, slots, t)
+        dev = 0.0 if guide is None else guide.deviation(cell, t)
         node = (conflicts, f, -t, dev, next(counter), cell)
         f_count[f] += 1
         n_open += 1
@@ -261,63 +310,49 @@ def _low_level(
 
     push(0, f_min, 0, start)
     while n_open:
-        if not focal:  # every open node lies above the bound: raise f_min until some enter focal
-            while not f_count.get(f_min):
-                f_min += 1
-            new_bound = math.floor(w * f_min + 1e-9)
-            for f in range(bound + 1, new_bound + 1):
-                for node in pending.pop(f, ()):
-                    heapq.heappush(focal, node)
-            bound = new_bound
-            continue
-        conflicts, f, neg_t, _, _, cell = heapq.heappop(focal)
-        f_count[f] -= 1
-        n_open -= 1
-        t = -neg_t
-        key = t * n_cells + cell
-        if key in closed or best[key] < conflicts:
-            continue  # a stale duplicate
-        closed.add(key)
-        if cell == goal and t > goal_last:
-            path = [cell]
-            while key in parent:
-                key = parent[key]
-                path.append(key % n_cells)
-            return path[::-1], f_min
-        budget.spend()
-        nt = t + 1
-        for offset in grid.offsets:
-            nxt = cell + offset
-            hn = h[nxt]
-            if hn < 0:
-                continue
-            nkey = nt * n_cells + nxt
-            if nkey in closed or nkey in vertex or (nt, cell, nxt) in edges:
-                continue
-            if nxt in blocked_from and nt >= blocked_from[nxt]:
-                continue
-            nconf = conflicts + (table.count(cell, nxt, nt) if table is not None else 0)
-            if nconf >= best.get(nkey, 1 << 60):
-                continue
-            best[nkey] = nconf
-            parent[nkey] = key
-            push(nconf, nt + hn, nt, nxt)
-        # Keep f_min the smallest f among open nodes (it never decreases with a consistent h).
+        if focal:
+            conflicts, f, neg_t, _, _, cell = heapq.heappop(focal)
+            f_count[f] -= 1
+            n_open -= 1
+            t = -neg_t
+            key = min(t, static_after) * n_cells + cell
+            if key in closed or best[key] < conflicts:
+                continue  # a stale duplicate
+            closed.add(key)
+            if cell == goal and t > goal_last:
+                path = [cell]
+                while key in parent:
+                    key = parent[key]
+                    path.append(key % n_cells)
+                return path[::-1], f_min
+            budget.spend()
+            nt = t + 1
+            nt_key = min(nt, static_after) * n_cells
+            for offset in grid.offsets:
+                nxt = cell + offset
+                hn = h[nxt]
+                if hn < 0:
+                    continue
+                nkey = nt_key + nxt
+                if nkey in closed or nkey in vertex or (nt, cell, nxt) in edges:
+                    continue
+                if nxt in blocked_from and nt >= blocked_from[nxt]:
+                    continue
+                nconf = conflicts + (table.count(cell, nxt, nt) if table is not None else 0)
+                if nconf >= best.get(nkey, 1 << 60):
+                    continue
+                best[nkey] = nconf
+                parent[nkey] = key
+                push(nconf, nt + hn, nt, nxt)
+        # Keep f_min the smallest open f (it never decreases: h is consistent) and refill focal.
         while n_open and not f_count.get(f_min):
             f_min += 1
         new_bound = math.floor(w * f_min + 1e-9)
-        if new_bound > bound:
-            for f in range(bound + 1, new_bound + 1):
-                for node in pending.pop(f, ()):
-                    heapq.heappush(focal, node)
-            bound = new_bound
-    raise _OverBudget  # unreachable on a connected map: waiting out the constraints always works
-
-
-def _slot_distance(grid: _Grid, cell: int, slots: np.ndarray, t: int) -> float:
-    row, col = grid.cell(cell)
-    slot = slots[min(t, len(slots) - 1)]
-    return abs(row - slot[0]) + abs(col - slot[1])
+        for f in range(bound + 1, new_bound + 1):
+            for node in pending.pop(f, ()):
+                heapq.heappush(focal, node)
+        bound = max(bound, new_bound)
+    raise _NoPath
 
 
 def _first_conflict(paths: Sequence[Sequence]) -> Tuple[int, Optional[tuple]]:
@@ -367,8 +402,8 @@ def _ecbs(grid: _Grid, w: float, budget: _Budget, formation) -> Tuple[List[List[
     root = _CTNode([_Constraints() for _ in range(n)], [None] * n, [0] * n)  # type: ignore[list-item]
     for i in range(n):
         table = _ConflictTable(grid, root.paths)
-        slots = _formation_slots(grid, i, root.paths, formation)
-        root.paths[i], root.lower_bounds[i] = _low_level(grid, i, root.constraints[i], table, w, budget, slots)
+        guide = _guide(grid, i, root.paths, formation)
+        root.paths[i], root.lower_bounds[i] = _low_level(grid, i, root.constraints[i], table, w, budget, guide)
     root.evaluate()
     open_nodes = [root]
     expanded = 0
@@ -382,7 +417,7 @@ def _ecbs(grid: _Grid, w: float, budget: _Budget, formation) -> Tuple[List[List[
             return node.paths, expanded
         kind, i, j = node.first[:3]
         if kind == "vertex":
-            cell, t = grid.flat(node.first[3]) if isinstance(node.first[3], tuple) else node.first[3], node.first[4]
+            cell, t = node.first[3], node.first[4]
             branches = [(i, ("vertex", t * grid.n_cells + cell)), (j, ("vertex", t * grid.n_cells + cell))]
         else:
             before, after, t = node.first[3], node.first[4], node.first[5]
@@ -395,15 +430,13 @@ def _ecbs(grid: _Grid, w: float, budget: _Budget, formation) -> Tuple[List[List[
             others = [p if k != agent else None for k, p in enumerate(child.paths)]
             try:
                 child.paths[agent], child.lower_bounds[agent] = _low_level(
-                    grid, agent, new, _ConflictTable(grid, others), w, budget, _formation_slots(grid, agent, others, formation)
+                    grid, agent, new, _ConflictTable(grid, others), w, budget, _guide(grid, agent, others, formation)
                 )
-            except _OverBudget:
-                if budget.used > budget.max_expansions or time.perf_counter() > budget.deadline:
-                    raise
+            except _NoPath:
                 continue  # this branch has no solution
             child.evaluate()
             open_nodes.append(child)
-    raise _OverBudget
+    raise _NoPath
 
 
 def _prioritized(grid: _Grid, budget: _Budget) -> List[List[int]]:
@@ -423,15 +456,12 @@ def _prioritized(grid: _Grid, budget: _Budget) -> List[List[int]]:
                         vertex.add(t * grid.n_cells + c)
                         edges.add((t + 1, path[t + 1], c))  # forbids swapping with that move
                     blocked_from[path[-1]] = len(path) - 1
-                # Do not park at our goal while an earlier agent still has to pass through it.
                 cons = _Constraints(frozenset(vertex), frozenset(edges), blocked_from)
                 paths[agent], _ = _low_level(grid, agent, cons, None, 1.0, budget)
-        except _OverBudget:
-            if budget.used > budget.max_expansions or time.perf_counter() > budget.deadline:
-                raise
+        except _NoPath:
             continue
         return paths  # type: ignore[return-value]
-    raise _OverBudget
+    raise _NoPath
 
 
 def plan_paths(
@@ -479,12 +509,14 @@ def plan_paths(
     if heuristics is None:
         heuristics = [bfs_distances(free, g) for g in goals]
     grid = _Grid(free, starts, goals, heuristics)
+    if formation is not None:
+        grid.fit = _formation_fit(free, formation)
     budget = _Budget(max_expansions, tic + time_limit)
     high_level = 0
     try:
         flat_paths, high_level = _ecbs(grid, w, budget, formation)
         method = "ecbs"
-    except _OverBudget:
+    except (_OverBudget, _NoPath):
         if not fallback:
             raise RuntimeError(
                 f"ECBS found no plan within {max_expansions} expansions / {time_limit} s; "
@@ -494,7 +526,7 @@ def plan_paths(
         budget = _Budget(max_expansions, time.perf_counter() + fallback_time_limit)
         try:
             flat_paths = _prioritized(grid, budget)
-        except _OverBudget:
+        except (_OverBudget, _NoPath):
             raise RuntimeError("Neither ECBS nor prioritized planning found a plan; raise the budgets.") from None
         budget.used += ecbs_used
         method = "prioritized"
