@@ -148,7 +148,9 @@ class SpreadExpert(Expert):
         self.n_agents = len(world.agents)
         self.n_landmarks = len(world.landmarks)
         if self.n_agents != self.n_landmarks:
-            raise ValueError(f"SpreadExpert needs as many landmarks as agents, got {self.n_landmarks} and {self.n_agents}.")
+            raise ValueError(
+                f"SpreadExpert needs as many landmarks as agents, got {self.n_landmarks} and {self.n_agents}."
+            )
         expected = 4 + 2 * self.n_landmarks + (2 + world.dim_c) * (self.n_agents - 1)
         shape = env.observation_space(self.agents[0]).shape
         if shape != (expected,):

@@ -4,7 +4,7 @@ import json
 import os
 import pickle
 import zipfile
-from typing import Any, Dict, List, Optional, Tuple, Type, Union
+from typing import Dict, List, Optional, Tuple, Type, Union
 
 import numpy as np
 from gymnasium import spaces
