@@ -154,6 +154,31 @@ def evaluate_team_policy(
             par_env.close()
 
 
+def record_team_episode(
+    model: BaseAlgorithm,
+    env: ParallelEnv,
+    seed: int = 0,
+    deterministic: bool = True,
+    vecnormalize: Optional[Union[VecNormalize, str]] = None,
+) -> Dict[str, Any]:
+    """
+    Play one episode and keep a rendered frame after the reset and after every step.
+
+    :param model: the parameter-shared SB3 model
+    :param env: a PettingZoo ParallelEnv built with ``render_mode="rgb_array"`` (padded if needed)
+    :param seed: seed of the reset
+    :param deterministic: take the policy's most likely action instead of sampling
+    :param vecnormalize: observation statistics the model was trained with (object or path)
+    :return: ``{"frames": [H x W x 3 uint8 arrays], "team_return": float, "ep_length": int}``
+    """
+    if isinstance(vecnormalize, VecNormalize):
+        vecnormalize = frozen_vecnormalize(vecnormalize)
+    expert = SB3PolicyExpert(model, deterministic=deterministic, vecnormalize=vecnormalize, env=env)
+    recorder = EpisodeRecorder(env, record_frames=True)
+    episode = run_episode(recorder, expert, seed)
+    return {"frames": list(recorder.frames), TEAM_RETURN: episode["return"], EP_LENGTH: len(episode["obs"])}
+
+
 def _play(
     recorder: EpisodeRecorder, expert: SB3PolicyExpert, n_episodes: int, seed: int, spec_metrics: Optional[Any]
 ) -> Dict[str, np.ndarray]:
