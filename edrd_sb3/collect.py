@@ -144,7 +144,7 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     if args.expert is not None:
         from edrd_sb3.experts.sb3_policy import SB3PolicyExpert
 
-        expert = SB3PolicyExpert(args.expert, deterministic=not args.stochastic, vecnormalize_path=args.vecnormalize)
+        expert = SB3PolicyExpert(args.expert, deterministic=not args.stochastic, vecnormalize=args.vecnormalize)
         kind = f"sb3:{args.expert}"
     demos = collect_demonstrations(
         args.env,

@@ -35,13 +35,16 @@ class EnvSpec:
     description: str = ""
 
     def make(self, **overrides: Any) -> ParallelEnv:
-        unknown = set(overrides) - set(self.default_kwargs)
-        if self.default_kwargs and unknown:
+        kwargs = {**self.default_kwargs, **overrides}
+        try:
+            return self.factory(**kwargs)
+        except TypeError as e:
+            if "argument" not in str(e):
+                raise
             raise TypeError(
-                f"Unknown env kwargs {sorted(unknown)} for {self.name!r}; "
-                f"known kwargs: {sorted(self.default_kwargs)}."
-            )
-        return self.factory(**{**self.default_kwargs, **overrides})
+                f"Bad env kwargs for {self.name!r} ({e}). Its defaults are {self.default_kwargs}; "
+                "check the spelling of --env-kwargs."
+            ) from e
 
 
 _REGISTRY: Dict[str, EnvSpec] = {}

@@ -1,0 +1,110 @@
+"""Demonstrations: round trip, validation against envs, every bad-input error, collection filters."""
+
+import json
+
+import numpy as np
+import pytest
+
+from edrd_sb3 import collect_demonstrations, load_demonstrations, make_vec_env, save_demonstrations
+from edrd_sb3.collect import main as collect_main
+from edrd_sb3.collect import select_episodes
+from edrd_sb3.demos import DemonstrationError, Demonstrations
+
+from conftest import make_demos
+
+
+def test_round_trip_without_pickle(tmp_path):
+    demos = make_demos(50)
+    path = save_demonstrations(str(tmp_path / "d"), demos)
+    assert path.endswith(".npz")
+    loaded = load_demonstrations(path)
+    np.testing.assert_array_equal(loaded.obs, demos.obs)
+    np.testing.assert_array_equal(loaded.actions, demos.actions)
+    np.testing.assert_array_equal(loaded.episode, demos.episode)
+    assert loaded.meta["format_version"] == 1 and loaded.meta["agent_names"] == demos.meta["agent_names"]
+    with np.load(path, allow_pickle=False) as data:  # readable by anyone, no pickle inside
+        assert json.loads(str(data["meta"]))["package_version"]
+
+
+def test_malformed_arrays_are_rejected():
+    obs = np.zeros((10, 3, 4), np.float32)
+    with pytest.raises(DemonstrationError, match="lengths differ"):
+        Demonstrations(obs, np.zeros((9, 3), np.int64), np.zeros(10))
+    with pytest.raises(DemonstrationError, match=r"\[N, n_agents, \*obs_shape\]"):
+        Demonstrations(np.zeros((10, 4)), np.zeros((10, 3), np.int64), np.zeros(10))
+    bad = obs.copy()
+    bad[2, 0, 0] = np.nan
+    with pytest.raises(DemonstrationError, match="NaN or inf values in 1 rows"):
+        Demonstrations(bad, np.zeros((10, 3), np.int64), np.zeros(10))
+    with pytest.raises(DemonstrationError, match="no demonstrations"):
+        Demonstrations(obs[:0], np.zeros((0, 3), np.int64), np.zeros(0))
+
+
+def test_validation_says_exactly_what_differs(team_env_factory):
+    venv, _ = make_vec_env(team_env_factory, n_envs=1)
+    from edrd_sb3.demos import validate_against_env
+
+    wrong_shape = Demonstrations(np.zeros((5, 3, 4), np.float32), np.zeros((5, 3), np.int64), np.zeros(5))
+    with pytest.raises(DemonstrationError, match=r"observation shape: demos \(4,\), env \(3,\)"):
+        validate_against_env(wrong_shape, venv)
+    out_of_range = make_demos(5, action=7)
+    with pytest.raises(DemonstrationError, match=r"env allows \[0, 2\]"):
+        validate_against_env(out_of_range, venv)
+    float_actions = Demonstrations(np.zeros((5, 3, 3), np.float32), np.zeros((5, 3), np.float32), np.zeros(5))
+    with pytest.raises(DemonstrationError, match="must be integers"):
+        validate_against_env(float_actions, venv)
+    renamed = make_demos(5)
+    renamed.meta["agent_names"] = ["a", "b", "c"]
+    with pytest.raises(DemonstrationError, match="agent names differ"):
+        validate_against_env(renamed, venv)
+
+
+def test_loading_against_the_wrong_env_fails(tmp_path):
+    path = save_demonstrations(str(tmp_path / "spread.npz"), collect_demonstrations("spread", 30, progress=False))
+    assert len(load_demonstrations(path, env="spread")) == 30
+    with pytest.raises(DemonstrationError, match="observation shape"):
+        load_demonstrations(path, env="communication")
+
+
+def test_missing_and_foreign_files(tmp_path):
+    with pytest.raises(FileNotFoundError, match="python -m edrd_sb3.collect"):
+        load_demonstrations(str(tmp_path / "nope.npz"))
+    foreign = tmp_path / "foreign.npz"
+    np.savez(foreign, x=np.zeros(3))
+    with pytest.raises(DemonstrationError, match="lacks the arrays"):
+        load_demonstrations(str(foreign))
+    pickled = tmp_path / "pickled.npz"
+    np.savez(pickled, obs=np.array([{"a": 1}], dtype=object), actions=np.zeros(1), episode=np.zeros(1), meta=np.array("{}"))
+    with pytest.raises(DemonstrationError, match="without pickle"):
+        load_demonstrations(str(pickled))
+
+
+def test_episode_filters():
+    returns = [-10.0, -30.0, -5.0, -20.0]
+    assert select_episodes(returns, None, None) == [0, 1, 2, 3]
+    assert select_episodes(returns, -15.0, None) == [0, 2]
+    assert select_episodes(returns, None, 0.5) == [0, 2]
+    with pytest.raises(ValueError, match="top_frac"):
+        select_episodes(returns, None, 1.5)
+
+
+def test_collect_keeps_only_good_episodes():
+    demos = collect_demonstrations("spread", 100, top_frac=0.5, seed=0, progress=False)
+    kept = demos.meta["episode_returns"]
+    assert len(demos) == 100
+    assert len(kept) <= np.ceil(0.5 * demos.meta["n_episodes_run"])
+    assert np.mean(kept) >= demos.meta["mean_return_all_episodes"]
+    assert demos.obs.shape == (100, 3, 18) and demos.actions.dtype == np.int64
+
+
+def test_collect_cli_writes_a_loadable_file(tmp_path, capsys):
+    out = str(tmp_path / "comm.npz")
+    collect_main(["--env", "communication", "-n", "40", "-o", out, "--no-progress", "--seed", "3"])
+    assert "Saved 40 demonstrations" in capsys.readouterr().out
+    demos = load_demonstrations(out, env="communication")
+    assert demos.meta["agent_names"] == ["speaker_0", "listener_0"] and demos.meta["seed"] == 3
+
+
+def test_collect_without_an_expert_says_what_to_do(team_env_factory):
+    with pytest.raises(ValueError, match="no built-in expert"):
+        collect_demonstrations(team_env_factory, 10, progress=False)

@@ -1,0 +1,167 @@
+"""EDRDRewardWrapper and EDRDCallback inside real SB3 learning loops."""
+
+import numpy as np
+import pytest
+import torch as th
+from sb3_contrib import RecurrentPPO
+from stable_baselines3 import A2C, PPO
+from stable_baselines3.common.logger import configure
+from stable_baselines3.common.vec_env import VecNormalize
+
+from edrd_sb3 import EDRDCallback, EDRDRewardWrapper, make_vec_env
+from edrd_sb3.demos import DemonstrationError
+
+from conftest import make_demos
+
+
+def edrd_env(factory, n_envs=4, **kwargs):
+    venv, _ = make_vec_env(factory, n_envs=n_envs, seed=0)
+    return EDRDRewardWrapper(venv, make_demos(), **kwargs)
+
+
+def step_all(venv, action=0):
+    return venv.step(np.full(venv.num_envs, action, dtype=np.int64))
+
+
+@pytest.mark.parametrize("sign_aware", [True, False])
+def test_each_team_rewards_sum_to_its_own_team_reward(team_env_factory, sign_aware):
+    venv = edrd_env(team_env_factory, sign_aware=sign_aware)
+    venv.reset()
+    for _ in range(7):  # crosses an episode boundary
+        _, rewards, _, infos = venv.step(np.random.default_rng(0).integers(0, 3, venv.num_envs))
+        per_team = rewards.reshape(4, 3).sum(axis=1)
+        np.testing.assert_allclose(per_team, [-2.0, -1.0, 0.0, 1.0], atol=1e-5)
+        assert [infos[3 * k]["team_reward"] for k in range(4)] == [-2.0, -1.0, 0.0, 1.0]
+        shares = np.array([info["reward_share"] for info in infos]).reshape(4, 3)
+        np.testing.assert_allclose(shares.sum(axis=1), 1.0, atol=1e-9)
+
+
+def test_team_mode_leaves_rewards_untouched(team_env_factory):
+    venv = edrd_env(team_env_factory, mode="team")
+    venv.reset()
+    _, rewards, _, _ = step_all(venv)
+    np.testing.assert_allclose(rewards, np.repeat([-2.0, -1.0, 0.0, 1.0], 3))
+    assert len(venv.pairs) == 0
+
+
+def test_gail_mode_ignores_the_team_reward(team_env_factory):
+    venv = edrd_env(team_env_factory, mode="gail")
+    venv.reset()
+    _, rewards, _, _ = step_all(venv)
+    assert (rewards > 0).all()  # -log(1 - D) > 0 whatever R
+
+
+def test_pairs_are_the_observation_before_the_action(team_env_factory):
+    venv = edrd_env(team_env_factory)
+    obs0 = venv.reset()
+    step_all(venv, action=2)
+    np.testing.assert_array_equal(venv.pairs.obs[:12], obs0)
+    np.testing.assert_array_equal(venv.pairs.actions[:12], 2)
+
+
+def test_discriminator_separates_a_separable_case(team_env_factory):
+    # expert always plays 0; the agents (uniform random) rarely do
+    venv = edrd_env(team_env_factory)
+    callback = EDRDCallback(n_updates=40, batch_size=64, learning_rate=3e-3, seed=0)
+    model = PPO("MlpPolicy", venv, n_steps=16, batch_size=192, n_epochs=1, learning_rate=0.0, seed=0)
+    model.learn(16 * 12 * 4, callback=callback)
+    m = callback.last_metrics
+    assert m["d_expert"] > 0.7 and m["d_agent"] < 0.5, m
+    # and the share follows D: an agent that acts like the expert gets more of a positive R
+    obs = venv.reset()
+    actions = np.tile([0, 1, 2], 4)
+    d = venv.discriminator.predict_proba(obs, actions, venv.slot_type_ids).reshape(4, 3)
+    assert (d[:, 0] > d[:, 1]).all() and (d[:, 0] > d[:, 2]).all()
+
+
+@pytest.mark.parametrize("algo", [PPO, A2C, RecurrentPPO])
+def test_learn_runs_with_every_algorithm_and_logs(team_env_factory, algo, tmp_path):
+    venv = edrd_env(team_env_factory)
+    policy = "MlpLstmPolicy" if algo is RecurrentPPO else "MlpPolicy"
+    kwargs = dict(n_steps=8, batch_size=96, n_epochs=2) if algo is not A2C else dict(n_steps=5)
+    model = algo(policy, venv, seed=0, **kwargs)
+    model.set_logger(configure(str(tmp_path), ["csv"]))
+    callback = EDRDCallback(n_updates=2, batch_size=32)
+    model.learn(200, callback=callback, log_interval=1)
+    assert callback.n_rollouts >= 2
+    for key in ("loss", "expert_accuracy", "agent_accuracy", "d_expert", "d_agent", "share_entropy"):
+        assert key in callback.last_metrics
+    header = open(tmp_path / "progress.csv").readline()
+    assert "edrd/loss" in header and "edrd/share_entropy" in header
+
+
+def test_works_below_vecnormalize(team_env_factory):
+    venv = VecNormalize(edrd_env(team_env_factory))
+    model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, seed=0)
+    callback = EDRDCallback(n_updates=1, batch_size=16)
+    model.learn(100, callback=callback)
+    assert callback.wrapper is venv.venv
+
+
+def test_callback_without_wrapper_says_what_to_do(team_env_factory):
+    venv, _ = make_vec_env(team_env_factory, n_envs=2)
+    model = PPO("MlpPolicy", venv, n_steps=8, batch_size=16)
+    with pytest.raises(ValueError, match="EDRDRewardWrapper"):
+        model.learn(16, callback=EDRDCallback())
+
+
+def test_discriminator_state_round_trips(team_env_factory, tmp_path):
+    venv = edrd_env(team_env_factory)
+    model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, seed=0)
+    path = str(tmp_path / "disc.pt")
+    model.learn(100, callback=EDRDCallback(n_updates=3, save_path=path))
+    fresh = edrd_env(team_env_factory)
+    model2 = PPO("MlpPolicy", fresh, n_steps=8, batch_size=32, seed=0)
+    callback = EDRDCallback(n_updates=0, load_path=path)
+    model2.learn(8, callback=callback)
+    for a, b in zip(venv.discriminator.networks.parameters(), fresh.discriminator.networks.parameters()):
+        assert th.equal(a, b)
+
+
+def test_heterogeneous_agents_get_one_discriminator_per_type(tmp_path):
+    from edrd_sb3 import collect_demonstrations
+
+    demos = collect_demonstrations("communication", 60, progress=False)
+    venv, layout = make_vec_env("communication", n_envs=2, seed=0)
+    venv = EDRDRewardWrapper(venv, demos)
+    assert len(venv.discriminator.networks) == 2 and layout.type_names == ["speaker", "listener"]
+    callback = EDRDCallback(n_updates=2, batch_size=16)
+    PPO("MlpPolicy", venv, n_steps=8, batch_size=16, seed=0).learn(32, callback=callback)
+    assert "loss/speaker" in callback.last_metrics and "loss/listener" in callback.last_metrics
+
+
+def test_mismatched_demos_are_rejected(team_env_factory):
+    venv, _ = make_vec_env(team_env_factory, n_envs=2)
+    with pytest.raises(DemonstrationError, match="2 agents per step, the env has 3"):
+        EDRDRewardWrapper(venv, make_demos(n_agents=2))
+    with pytest.raises(ValueError, match="Unknown reward mode"):
+        EDRDRewardWrapper(venv, make_demos(), mode="shapley")
+
+
+def test_nan_observations_raise_a_clear_error(team_env_factory):
+    venv = edrd_env(team_env_factory)
+    venv.reset()
+    venv._last_obs[0, 0] = np.nan
+    with pytest.raises(ValueError, match="NaN/inf observations"):
+        step_all(venv)
+
+
+def test_diverged_discriminator_raises(team_env_factory):
+    venv = edrd_env(team_env_factory)
+    venv.reset()
+    with th.no_grad():
+        next(venv.discriminator.networks.parameters()).fill_(float("nan"))
+    with pytest.raises(FloatingPointError, match="discriminator produced NaN"):
+        step_all(venv)
+
+
+def test_user_built_supersuit_env_with_n_agents(team_env_factory):
+    import supersuit as ss
+
+    vec = ss.concat_vec_envs_v1(ss.pettingzoo_env_to_vec_env_v1(team_env_factory()), 2, base_class="stable_baselines3")
+    venv = EDRDRewardWrapper(vec, make_demos(), n_agents=3)
+    venv.reset()
+    _, rewards, _, _ = step_all(venv)
+    np.testing.assert_allclose(rewards.reshape(2, 3).sum(axis=1), [-2.0, -2.0], atol=1e-5)
+    with pytest.raises(ValueError, match="not a multiple of n_agents=4"):
+        EDRDRewardWrapper(vec, make_demos(n_agents=4), n_agents=4)
