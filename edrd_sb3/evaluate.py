@@ -1,0 +1,204 @@
+"""Evaluate a trained run on the true team reward (rl-zoo3's ``enjoy``).
+
+``python -m edrd_sb3.evaluate --algo ppo --env spread -f logs --exp-id 0 -n 10 [--load-best] [--gif out.gif]``
+loads ``logs/<algo>/<env>_<id>/`` (model, ``vecnormalize.pkl``, env kwargs from ``args.yml`` /
+``config.yml``), plays whole team episodes with the shared policy and prints mean +- std of the
+team return, the per-agent return, the episode length and the env's metrics.
+"""
+
+import argparse
+import os
+import re
+import sys
+from typing import Any, Dict, List, Optional, Sequence, TextIO, Tuple
+
+import numpy as np
+from stable_baselines3.common.base_class import BaseAlgorithm
+
+from edrd_sb3 import hyperparams as hp
+from edrd_sb3.atomic import atomic_path
+from edrd_sb3.envs.registry import make_parallel_env
+from edrd_sb3.evaluation import EP_LENGTH, TEAM_RETURN, evaluate_team_policy, nan_mean, nan_std, record_team_episode
+from edrd_sb3.parsing import parse_key_values
+from edrd_sb3.runs import RunPaths, find_run
+
+
+def load_run_yaml(path: str) -> Dict[str, Any]:
+    """A run's ``args.yml`` or ``config.yml`` as a dict (empty when the file does not exist)."""
+    return hp.read_yaml(path) if os.path.isfile(path) else {}
+
+
+def as_kwargs(value: Any, source: str) -> Dict[str, Any]:
+    """Env kwargs stored as a dict, ``None`` or a list of ``key:value`` strings, as a dict."""
+    if value is None:
+        return {}
+    if isinstance(value, dict):
+        return dict(value)
+    if isinstance(value, (list, tuple)) and all(isinstance(item, str) for item in value):
+        return parse_key_values(value)
+    raise ValueError(f"env_kwargs in {source} should be a mapping or a list of key:value strings, got {value!r}.")
+
+
+def run_env_kwargs(paths: RunPaths) -> Dict[str, Any]:
+    """The env kwargs a run was trained with: ``config.yml``'s ``env_kwargs`` overridden by ``args.yml``'s."""
+    kwargs = as_kwargs(load_run_yaml(paths.config).get("env_kwargs"), paths.config)
+    kwargs.update(as_kwargs(load_run_yaml(paths.args).get("env_kwargs"), paths.args))
+    return kwargs
+
+
+def select_model_path(
+    paths: RunPaths, load_best: bool = False, load_checkpoint: Optional[int] = None, load_last_checkpoint: bool = False
+) -> str:
+    """
+    The model zip of a run to load: the final model by default, else ``best_model.zip`` or a checkpoint.
+
+    :param paths: the run folder
+    :param load_best: the best model kept by the evaluation callback
+    :param load_checkpoint: the checkpoint saved at that many timesteps
+    :param load_last_checkpoint: the newest checkpoint
+    """
+    if sum([load_best, load_checkpoint is not None, load_last_checkpoint]) > 1:
+        raise ValueError("Use at most one of --load-best, --load-checkpoint and --load-last-checkpoint.")
+    if load_best:
+        path, what = paths.best_model, "best model (train with --eval-freq > 0 to keep one)"
+    elif load_checkpoint is not None:
+        path, what = paths.checkpoint(load_checkpoint), f"checkpoint at {load_checkpoint} steps"
+    elif load_last_checkpoint:
+        checkpoints = paths.checkpoints()
+        if not checkpoints:
+            raise FileNotFoundError(f"No checkpoints in {paths.root} (train with --save-freq > 0 to save some).")
+        path, what = checkpoints[-1], "last checkpoint"
+    else:
+        path, what = paths.final_model, "final model"
+    if not os.path.isfile(path):
+        present = sorted(name for name in os.listdir(paths.root) if name.endswith(".zip"))
+        raise FileNotFoundError(
+            f"No {what} at {path}. Models in {paths.root}: {present or 'none'}"
+            " (--load-best, --load-checkpoint N or --load-last-checkpoint pick another)."
+        )
+    return path
+
+
+def load_run_model(path: str, algo: str, device: str = "auto") -> BaseAlgorithm:
+    """Load a model zip with the class of ``algo`` (``ppo``, ``a2c``, ``recurrent_ppo`` / ``ppo_lstm``)."""
+    return hp.algo_class(algo).load(path, device=device)
+
+
+def run_vecnormalize(paths: RunPaths, model_path: str) -> Optional[str]:
+    """The ``VecNormalize`` statistics saved with ``model_path``: a checkpoint's own, else ``vecnormalize.pkl``."""
+    match = re.fullmatch(r"rl_model_(\d+)_steps\.zip", os.path.basename(model_path))
+    candidates = [paths.checkpoint_vecnormalize(int(match.group(1)))] if match else []
+    candidates.append(paths.vecnormalize)
+    return next((path for path in candidates if os.path.isfile(path)), None)
+
+
+def _summary_cells(name: str, values: np.ndarray) -> Tuple[str, str, str, str]:
+    values = np.asarray(values, dtype=np.float64)
+    if not np.isfinite(values).any():
+        return name, "n/a", "n/a", "n/a"
+    return name, f"{nan_mean(values):.3f} +- {nan_std(values):.3f}", f"{np.nanmin(values):.3f}", f"{np.nanmax(values):.3f}"
+
+
+def format_table(results: Dict[str, np.ndarray], title: str) -> str:
+    """
+    A plain-text table of mean +- std, min and max of every result over the episodes.
+
+    The team return is the mean over agents of the step rewards summed over the episode, so the
+    per-agent return equals it; the header says so.
+    """
+    rows = [
+        (TEAM_RETURN.replace("_", " "), results[TEAM_RETURN]),
+        ("per-agent return (= team return)", results[TEAM_RETURN]),
+        ("episode length", results[EP_LENGTH]),
+    ]
+    rows += [(name, values) for name, values in results.items() if name not in (TEAM_RETURN, EP_LENGTH)]
+    header = ("metric", "mean +- std", "min", "max")
+    cells = [header] + [_summary_cells(name, values) for name, values in rows]
+    widths = [max(len(row[i]) for row in cells) for i in range(len(header))]
+    lines = ["  ".join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(row, widths))) for row in cells]
+    rule = "  ".join("-" * w for w in widths)
+    note = (
+        "team return = sum over steps of the mean of the agents' env rewards (never the decomposed reward); "
+        "under this mean convention the per-agent return equals the team return"
+    )
+    return "\n".join([title, note, rule, lines[0], rule, *lines[1:], rule])
+
+
+def save_gif(frames: List[np.ndarray], path: str, fps: float = 10.0) -> str:
+    """Write ``frames`` (H x W x 3 uint8) as a looping GIF, atomically; needs Pillow (extra ``gif``)."""
+    try:
+        from PIL import Image
+    except ImportError as err:
+        raise ImportError("Writing a GIF needs Pillow: pip install 'edrd_sb3[gif]' (or pip install pillow).") from err
+    if not frames:
+        raise ValueError("No frames to write.")
+    images = [Image.fromarray(np.asarray(frame, dtype=np.uint8)) for frame in frames]
+    with atomic_path(path, suffix=".gif") as tmp:
+        images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
+    return path
+
+
+def make_render_env(env_name: str, env_kwargs: Dict[str, Any]) -> Any:
+    """The registered env with ``render_mode="rgb_array"`` (padded like training), for recording."""
+    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")  # pygame-based renderers need no display
+    return make_parallel_env(env_name, {**env_kwargs, "render_mode": "rgb_array"})
+
+
+def make_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m edrd_sb3.evaluate", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--algo", required=True, help="algorithm of the run: ppo, a2c, recurrent_ppo (alias ppo_lstm)")
+    parser.add_argument("--env", required=True, help="registry name of the env, e.g. spread")
+    parser.add_argument("-f", "--log-folder", default="logs", help="root of the run folders")
+    parser.add_argument("--exp-id", type=int, default=0, help="run id (0: the latest)")
+    parser.add_argument("--load-best", action="store_true", help="load best_model.zip")
+    parser.add_argument("--load-checkpoint", type=int, default=None, metavar="N", help="load rl_model_N_steps.zip")
+    parser.add_argument("--load-last-checkpoint", action="store_true", help="load the newest checkpoint")
+    parser.add_argument("-n", "--n-episodes", type=int, default=10, help="number of team episodes")
+    parser.add_argument("--seed", type=int, default=0, help="episode k is reset with seed + k")
+    parser.add_argument("--stochastic", action="store_true", help="sample actions instead of the most likely one")
+    parser.add_argument("--gif", default=None, metavar="OUT.gif", help="also record one episode to this GIF")
+    parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY:VALUE",
+                        help="env overrides on top of the run's own, e.g. N:4")
+    parser.add_argument("--device", default="auto", help="torch device of the policy")
+    return parser
+
+
+def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict[str, np.ndarray]:
+    args = make_parser().parse_args(argv)
+    if args.n_episodes < 1:
+        raise SystemExit(f"-n/--n-episodes must be at least 1, got {args.n_episodes}.")
+    try:
+        args.algo = hp.canonical_algo(args.algo)
+    except hp.HyperparameterError as err:
+        raise SystemExit(str(err)) from None
+    paths = find_run(args.log_folder, args.algo, args.env, args.exp_id)
+    model_path = select_model_path(paths, args.load_best, args.load_checkpoint, args.load_last_checkpoint)
+    env_kwargs = {**run_env_kwargs(paths), **parse_key_values(args.env_kwargs)}
+    vecnormalize = run_vecnormalize(paths, model_path)
+    model = load_run_model(model_path, args.algo, device=args.device)
+    deterministic = not args.stochastic
+    results = evaluate_team_policy(
+        model, args.env, n_episodes=args.n_episodes, env_kwargs=env_kwargs, seed=args.seed,
+        deterministic=deterministic, vecnormalize=vecnormalize,
+    )
+    title = (
+        f"{args.algo} on {args.env}: {model_path}"
+        f"{' (+ ' + os.path.basename(vecnormalize) + ')' if vecnormalize else ''}, {args.n_episodes} "
+        f"{'deterministic' if deterministic else 'stochastic'} episodes, seeds {args.seed}..{args.seed + args.n_episodes - 1}"
+    )
+    print(format_table(results, title), file=out)
+    if args.gif is not None:
+        env = make_render_env(args.env, env_kwargs)
+        try:
+            episode = record_team_episode(model, env, seed=args.seed, deterministic=deterministic, vecnormalize=vecnormalize)
+        finally:
+            env.close()
+        fps = float(env.metadata.get("render_fps", 10) or 10)
+        save_gif(episode["frames"], args.gif, fps=fps)
+        print(f"Saved {len(episode['frames'])} frames (team return {episode[TEAM_RETURN]:.2f}) to {args.gif}", file=out)
+    return results
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,104 @@
+"""``python -m edrd_sb3.evaluate`` on a tiny run folder and ``python -m edrd_sb3.plot`` on fake results."""
+
+import io
+import json
+
+import numpy as np
+import pytest
+import yaml
+from stable_baselines3 import PPO
+from stable_baselines3.common.vec_env import VecNormalize
+
+from edrd_sb3 import EDRDRewardWrapper, collect_demonstrations, make_vec_env
+from edrd_sb3 import evaluate, plot
+from edrd_sb3.runs import find_run, new_run
+
+ENV_KWARGS = {"max_cycles": 5}
+
+
+@pytest.fixture(scope="module")
+def log_folder(tmp_path_factory):
+    """logs/ppo/spread_1 with a tiny EDRD-trained PPO, its VecNormalize, args.yml and monitor.csv."""
+    logs = tmp_path_factory.mktemp("logs")
+    paths = new_run(str(logs), "ppo", "spread")
+    demos = collect_demonstrations("spread", 20, env_kwargs=ENV_KWARGS, progress=False)
+    venv, layout = make_vec_env("spread", n_envs=2, seed=0, env_kwargs=ENV_KWARGS, monitor_file=paths.monitor)
+    venv = VecNormalize(EDRDRewardWrapper(venv, demos, layout=layout))
+    model = PPO("MlpPolicy", venv, n_steps=8, batch_size=24, n_epochs=1, seed=0, device="cpu")
+    model.learn(96)
+    model.save(paths.final_model)
+    venv.save(paths.vecnormalize)
+    venv.close()
+    # as train.py writes them: the raw --env-kwargs strings in args.yml, the resolved dict in config.yml
+    with open(paths.args, "w") as f:
+        yaml.safe_dump({"algo": "ppo", "env": "spread", "reward": None, "env_kwargs": ["max_cycles:5"]}, f)
+    with open(paths.config, "w") as f:
+        yaml.safe_dump({"env_kwargs": ENV_KWARGS, "edrd": {"mode": "edrd"}}, f)
+    return logs
+
+
+def test_evaluate_prints_the_table(log_folder, tmp_path):
+    out = io.StringIO()
+    gif = tmp_path / "episode.gif"
+    results = evaluate.main(
+        ["--algo", "ppo", "--env", "spread", "-f", str(log_folder), "-n", "3", "--gif", str(gif)], out=out
+    )
+    text = out.getvalue()
+    for row in ("team return", "per-agent return", "episode length", "landmarks_covered", "collisions"):
+        assert row in text
+    assert "per-agent return equals the team return" in text
+    assert "(+ vecnormalize.pkl)" in text
+    assert results["team_return"].shape == (3,)
+    assert results["ep_length"].tolist() == [5, 5, 5]  # env kwargs were read from args.yml
+    from PIL import Image
+
+    with Image.open(gif) as image:
+        assert image.format == "GIF" and image.n_frames >= 2
+
+
+def test_evaluate_says_which_models_exist(log_folder):
+    with pytest.raises(FileNotFoundError, match=r"spread\.zip"):
+        evaluate.main(["--algo", "ppo", "--env", "spread", "-f", str(log_folder), "--load-best"], out=io.StringIO())
+
+
+def write_fake_run(logs, mode, seed, evaluations=True):
+    paths = new_run(str(logs), "ppo", "spread")
+    with open(paths.args, "w") as f:  # train.py leaves reward None unless --reward was given
+        yaml.safe_dump({"reward": mode if mode != "team" else None, "seed": seed}, f)
+    with open(paths.config, "w") as f:
+        yaml.safe_dump({"edrd": {"mode": mode}}, f)
+    rng = np.random.default_rng(seed)
+    timesteps = np.arange(1, 6) * 1000
+    if evaluations:
+        results = -50.0 + timesteps[:, None] / 200.0 + rng.normal(0, 2, (5, 4))
+        np.savez(paths.evaluations, timesteps=timesteps, results=results, ep_lengths=np.full((5, 4), 25))
+    else:
+        with open(paths.monitor, "w") as f:
+            f.write("#" + json.dumps({"t_start": 0.0, "env_id": "team"}) + "\nr,l,t\n")
+            f.writelines(f"{-50 + i:.1f},25,{i}.0\n" for i in range(30))
+    return paths
+
+
+def test_plot_writes_a_png(tmp_path):
+    logs = tmp_path / "logs"
+    for mode in ("edrd", "team"):
+        for seed in range(2):
+            write_fake_run(logs, mode, seed)
+    write_fake_run(logs, "gail", 0, evaluations=False)  # falls back to monitor.csv
+    output = tmp_path / "curves.png"
+    plot.main(["-f", str(logs), "--algo", "ppo", "--env", "spread", "-o", str(output)])
+    data = output.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 1000
+    curves = [plot.load_curve(find_run(str(logs), "ppo", "spread", i), i, "ppo", "spread") for i in (1, 5)]
+    assert curves[0].source == "evaluations" and curves[0].reward == "edrd"
+    assert plot.run_reward_mode(find_run(str(logs), "ppo", "spread", 3)) == "team"  # from config.yml
+    assert curves[1].source == "monitor" and curves[1].timesteps[-1] == 30 * 25 * 3  # team steps x 3 agents
+
+
+def test_plot_labels_must_match_the_curves(tmp_path):
+    logs = tmp_path / "logs"
+    write_fake_run(logs, "edrd", 0)
+    write_fake_run(logs, "team", 0)
+    with pytest.raises(SystemExit, match="2 curves"):
+        plot.main(["-f", str(logs), "--algo", "ppo", "--env", "spread", "--labels", "only-one", "-o", str(tmp_path / "x.png")])
+
