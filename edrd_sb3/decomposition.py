@@ -37,13 +37,15 @@ def normalize_weights(scores: np.ndarray, active: Optional[np.ndarray] = None) -
     active agents; a team without any active agent gets all-zero shares.
     """
     scores = np.asarray(scores, dtype=np.float64)
-    active = np.ones(scores.shape, dtype=bool) if active is None else np.asarray(active, dtype=bool)
-    scores = np.where(active, scores, 0.0)
+    if active is None:
+        uniform = np.full(scores.shape, 1.0 / scores.shape[-1])
+    else:
+        active = np.asarray(active, dtype=bool)
+        scores = np.where(active, scores, 0.0)
+        uniform = np.where(active, 1.0 / np.maximum(active.sum(axis=-1, keepdims=True), 1), 0.0)
     total = scores.sum(axis=-1, keepdims=True)
-    n_active = active.sum(axis=-1, keepdims=True)
-    uniform = np.where(active, 1.0 / np.maximum(n_active, 1), 0.0)
-    safe_total = np.where(total > 0, total, 1.0)
-    return np.where(total > 0, scores / safe_total, uniform)
+    positive = total > 0
+    return np.where(positive, scores / np.where(positive, total, 1.0), uniform)
 
 
 def reward_shares(
@@ -61,12 +63,13 @@ def reward_shares(
         carries most of the penalty. ``False`` reproduces paper eq. 20 literally for every sign.
     """
     d = np.asarray(d, dtype=np.float64)
-    credit = normalize_weights(expert_scores(d, eps), active)
-    if not sign_aware:
-        return credit
-    blame = normalize_weights(blame_scores(d, eps), active)
     negative = np.asarray(team_reward, dtype=np.float64)[..., None] < 0
-    return np.where(negative, blame, credit)
+    if not sign_aware or not negative.any():
+        return normalize_weights(expert_scores(d, eps), active)
+    blame = normalize_weights(blame_scores(d, eps), active)
+    if negative.all():
+        return np.broadcast_to(blame, d.shape).copy()
+    return np.where(negative, blame, normalize_weights(expert_scores(d, eps), active))
 
 
 def decompose_rewards(
@@ -83,8 +86,20 @@ def decompose_rewards(
     With ``bonus_coef = 0`` the rewards of a team sum to its team reward (paper Assumption 1).
     Inactive agents get 0.
     """
-    team_reward = np.asarray(team_reward, dtype=np.float64)
-    rewards = reward_shares(d, team_reward, sign_aware, active, eps) * team_reward[..., None]
+    shares = reward_shares(d, team_reward, sign_aware, active, eps)
+    return rewards_from_shares(shares, d, team_reward, bonus_coef, active, eps)
+
+
+def rewards_from_shares(
+    shares: np.ndarray,
+    d: np.ndarray,
+    team_reward: np.ndarray,
+    bonus_coef: float = 0.0,
+    active: Optional[np.ndarray] = None,
+    eps: float = DEFAULT_EPS,
+) -> np.ndarray:
+    """``r_i = alpha_i * R (+ bonus_coef * zeta_i)`` from shares computed by :func:`reward_shares`."""
+    rewards = shares * np.asarray(team_reward, dtype=np.float64)[..., None]
     if bonus_coef:
         bonus = bonus_coef * expert_scores(d, eps)
         if active is not None:

@@ -22,7 +22,9 @@ def action_features(actions: np.ndarray, action_space: spaces.Space) -> np.ndarr
     actions = np.asarray(actions)
     if isinstance(action_space, spaces.Discrete):
         idx = actions.reshape(-1).astype(np.int64) - int(action_space.start)
-        return np.eye(int(action_space.n), dtype=np.float32)[idx]
+        one_hot = np.zeros((len(idx), int(action_space.n)), dtype=np.float32)
+        one_hot[np.arange(len(idx)), idx] = 1.0
+        return one_hot
     if isinstance(action_space, spaces.MultiDiscrete):
         parts = [np.eye(int(n), dtype=np.float32)[actions[:, i].astype(np.int64)] for i, n in enumerate(action_space.nvec)]
         return np.concatenate(parts, axis=1)
@@ -106,13 +108,16 @@ class Discriminator:
 
     def predict_proba(self, obs: np.ndarray, actions: np.ndarray, type_ids: np.ndarray) -> np.ndarray:
         """D for every row, routing each row to the network of its agent type. Shape ``(batch,)``."""
-        type_ids = np.asarray(type_ids)
-        out = np.empty(len(obs), dtype=np.float64)
-        with th.no_grad():
-            for type_id in np.unique(type_ids):
-                rows = type_ids == type_id
-                out[rows] = th.sigmoid(self.logits(obs[rows], actions[rows], int(type_id))).cpu().numpy()
-        return out
+        with th.inference_mode():
+            if self.n_types == 1:
+                return th.sigmoid(self.logits(obs, actions, 0)).cpu().numpy().astype(np.float64)
+            type_ids = np.asarray(type_ids)
+            out = np.empty(len(obs), dtype=np.float64)
+            for type_id in range(self.n_types):
+                rows = np.flatnonzero(type_ids == type_id)
+                if len(rows):
+                    out[rows] = th.sigmoid(self.logits(obs[rows], actions[rows], type_id)).cpu().numpy()
+            return out
 
     def train_step(
         self,

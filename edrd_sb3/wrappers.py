@@ -7,7 +7,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepReturn
 
 from edrd_sb3.buffer import PairBuffer
-from edrd_sb3.decomposition import DEFAULT_EPS, decompose_rewards, imitation_rewards, reward_shares, share_entropy
+from edrd_sb3.decomposition import DEFAULT_EPS, imitation_rewards, reward_shares, rewards_from_shares, share_entropy
 from edrd_sb3.demos import Demonstrations, load_demonstrations, validate_demonstrations
 from edrd_sb3.discriminator import Discriminator
 from edrd_sb3.layout import TeamLayout, make_layout
@@ -165,7 +165,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
             shares = np.full(d.shape, 1.0 / self.layout.n_agents)
         else:
             shares = reward_shares(d, team_r, self.sign_aware, active, self.eps)
-            rewards = decompose_rewards(d, team_r, self.sign_aware, self.bonus_coef, active, self.eps)
+            rewards = rewards_from_shares(shares, d, team_r, self.bonus_coef, active, self.eps)
             self.entropy_sum += float(share_entropy(shares).sum())
             self.entropy_count += len(shares)
         return rewards.reshape(-1), shares.reshape(-1)
