@@ -201,4 +201,7 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except FileNotFoundError as err:  # a missing run or file: the message says what to do
+        raise SystemExit(f"error: {err}") from None

@@ -9,6 +9,7 @@ band mean +- std. A run without ``evaluations.npz`` falls back to its training `
 """
 
 import argparse
+import csv
 import os
 from dataclasses import dataclass
 from typing import Dict, List, Optional, Sequence, Tuple
@@ -17,7 +18,8 @@ import numpy as np
 
 from edrd_sb3 import hyperparams as hp
 from edrd_sb3.atomic import atomic_path
-from edrd_sb3.evaluate import load_run_yaml
+from edrd_sb3.envs.registry import make_parallel_env
+from edrd_sb3.evaluate import load_run_yaml, run_env_kwargs
 from edrd_sb3.runs import RunPaths, find_run, run_ids
 
 GROUP_BY = ("reward", "algo", "none")
@@ -52,9 +54,6 @@ def run_reward_mode(paths: RunPaths) -> Optional[str]:
 
 def n_agents_of(env: str, paths: RunPaths) -> int:
     """Agents per team of ``env`` (to turn monitor team-steps into model timesteps); 1 if unknown."""
-    from edrd_sb3.envs.registry import make_parallel_env
-    from edrd_sb3.evaluate import run_env_kwargs
-
     try:
         par_env = make_parallel_env(env, run_env_kwargs(paths))
     except (KeyError, TypeError, ValueError):
@@ -66,8 +65,6 @@ def n_agents_of(env: str, paths: RunPaths) -> int:
 
 def load_monitor(path: str) -> Tuple[np.ndarray, np.ndarray]:
     """Team return and length of every team episode of a ``TeamVecMonitor`` CSV."""
-    import csv
-
     with open(path, encoding="utf-8") as file:
         lines = [line for line in file if not line.startswith("#")]
     rows = list(csv.DictReader(lines))
@@ -208,4 +205,7 @@ def main(argv: Optional[Sequence[str]] = None) -> str:
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except FileNotFoundError as err:  # a missing run or file: the message says what to do
+        raise SystemExit(f"error: {err}") from None
