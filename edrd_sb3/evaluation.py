@@ -267,6 +267,8 @@ class TeamEvalCallback(BaseCallback):
         self._recorder: Optional[EpisodeRecorder] = None
 
     def _init_callback(self) -> None:
+        # A continued model (learn(reset_num_timesteps=False)) is next evaluated at the next multiple.
+        self.last_eval_timesteps = self.model.num_timesteps
         spec = env_spec_or_none(self.eval_env)
         self._spec_metrics = spec.episode_metrics if spec else None
         self._recorder = EpisodeRecorder(make_parallel_env(self.eval_env, self.env_kwargs))

@@ -104,6 +104,14 @@ def test_eval_callback_writes_evaluations_and_best_model(tmp_path, capsys):
     PPO.load(tmp_path / "best_model.zip")
 
 
+def test_eval_callback_on_a_continued_model_waits_for_the_next_multiple():
+    model, _ = tiny_ppo(TeamTestEnv)
+    model.learn(48)
+    callback = TeamEvalCallback(TeamTestEnv, n_eval_episodes=1, eval_freq=24, verbose=0)
+    model.learn(48, callback=callback, reset_num_timesteps=False)
+    assert callback.evaluations_timesteps == [72, 96]
+
+
 def test_eval_callback_rejects_a_mismatched_env():
     model, _ = tiny_ppo(TeamTestEnv)
     with pytest.raises(ValueError, match="observation space"):
