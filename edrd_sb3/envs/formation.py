@@ -237,9 +237,6 @@ class FormationEnv(ParallelEnv):
         self.collision_penalty = float(collision_penalty)
         self.formation_coef = float(formation_coef)
         self._custom_maps = maps
-        if maps is not None:
-            for k, m in enumerate(maps):
-                self._map_entry(k)  # checks solvability up front
 
         self.possible_agents = [f"agent_{i}" for i in range(self.n_agents)]
         self.agents: List[str] = []
@@ -263,6 +260,9 @@ class FormationEnv(ParallelEnv):
         self._pos: List[Tuple[int, int]] = [tuple(c) for c in self._starts.tolist()]
         self.map_index = -1
         self.last_collision: Optional[str] = None
+        if maps is not None:
+            for k in range(len(maps)):
+                self._map_entry(k)  # checks the custom maps up front
 
     # ------------------------------------------------------------------ spaces
     def observation_space(self, agent: str) -> spaces.Box:

@@ -18,6 +18,7 @@ cells are ``(row, col)`` tuples and moves are those of the formation env: stay, 
 import heapq
 import itertools
 import math
+import sys
 import time
 from collections import defaultdict
 from dataclasses import dataclass, field
@@ -439,13 +440,18 @@ def _ecbs(grid: _Grid, w: float, budget: _Budget, formation) -> Tuple[List[List[
     raise _NoPath
 
 
-def _prioritized(grid: _Grid, budget: _Budget) -> List[List[int]]:
-    """Plan agents one by one (every order in turn), earlier paths as hard constraints."""
+def _prioritized(grid: _Grid, budget: _Budget, w: float) -> List[List[int]]:
+    """
+    Plan agents one by one (every order in turn), the earlier paths as hard constraints. Each agent
+    also avoids, as far as the focal bound ``w`` allows, the shortest paths of the agents still to
+    be planned, so a head-on pair in a corridor is resolved by the first agent stepping aside.
+    """
     n = len(grid.starts)
+    shortest = [_low_level(grid, i, _Constraints(), None, 1.0, budget)[0] for i in range(n)]
     for order in itertools.permutations(range(n)):
         paths: List[Optional[List[int]]] = [None] * n
         try:
-            for agent in order:
+            for rank, agent in enumerate(order):
                 vertex: Set[int] = set()
                 edges: Set[Tuple[int, int, int]] = set()
                 blocked_from: Dict[int, int] = {}
@@ -457,7 +463,8 @@ def _prioritized(grid: _Grid, budget: _Budget) -> List[List[int]]:
                         edges.add((t + 1, path[t + 1], c))  # forbids swapping with that move
                     blocked_from[path[-1]] = len(path) - 1
                 cons = _Constraints(frozenset(vertex), frozenset(edges), blocked_from)
-                paths[agent], _ = _low_level(grid, agent, cons, None, 1.0, budget)
+                table = _ConflictTable(grid, [shortest[j] for j in order[rank + 1 :]])
+                paths[agent], _ = _low_level(grid, agent, cons, table, w, budget)
         except _NoPath:
             continue
         return paths  # type: ignore[return-value]
@@ -486,7 +493,8 @@ def plan_paths(
     :param max_expansions: low-level expansions ECBS may spend before giving up
     :param time_limit: seconds ECBS may spend before giving up
     :param fallback: when ECBS gives up, run prioritized planning instead of raising
-    :param fallback_time_limit: seconds (and ``max_expansions``, again) for the fallback
+    :param fallback_time_limit: seconds the fallback may spend (it has no expansion cap: a tiny
+        ``max_expansions`` still yields a plan)
     :param formation: optional ``(row, col)`` slot offsets, one per agent: the low level then breaks
         ties towards the cell that completes the formation of the other agents' paths
     :param heuristics: optional goal-distance tables (:func:`bfs_distances` from each goal), reused
@@ -523,9 +531,9 @@ def plan_paths(
                 "raise the budget or pass fallback=True."
             ) from None
         ecbs_used = budget.used
-        budget = _Budget(max_expansions, time.perf_counter() + fallback_time_limit)
+        budget = _Budget(sys.maxsize, time.perf_counter() + fallback_time_limit)
         try:
-            flat_paths = _prioritized(grid, budget)
+            flat_paths = _prioritized(grid, budget, max(w, 1.5))
         except (_OverBudget, _NoPath):
             raise RuntimeError("Neither ECBS nor prioritized planning found a plan; raise the budgets.") from None
         budget.used += ecbs_used
