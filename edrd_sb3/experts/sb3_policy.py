@@ -183,7 +183,8 @@ class SB3PolicyExpert(Expert):
         else:
             self.vecnormalize = load_vecnormalize(vecnormalize)
         if self.vecnormalize is not None:
-            self.vecnormalize.training = False
+            # Only normalize_obs is used, which never updates the statistics: a VecNormalize passed
+            # in (e.g. the training env's) is left exactly as it was.
             obs_shape = self.model.observation_space.shape
             stats_shape = getattr(self.vecnormalize.obs_rms, "mean", np.zeros(obs_shape)).shape
             if self.vecnormalize.norm_obs and stats_shape != obs_shape:
