@@ -1,0 +1,119 @@
+"""Zoo files, safe override parsing and configuration precedence (no training here)."""
+
+import pytest
+import torch as th
+import yaml
+from stable_baselines3.common.utils import LinearSchedule
+
+from edrd_sb3 import hyperparams as hp
+
+
+@pytest.mark.parametrize("algo", ["ppo", "recurrent_ppo", "a2c"])
+@pytest.mark.parametrize("env", ["spread", "communication"])
+def test_zoo_entries_resolve_for_every_algo_and_env(algo, env):
+    params = hp.load_hyperparams(algo, env)
+    assert params["n_demos"] == 1000  # paper Table 1 (MPE)
+    assert params["edrd"]["mode"] == "edrd" and params["edrd"]["sign_aware"] is True
+    kwargs = hp.algo_kwargs(algo, params)
+    assert "n_envs" not in kwargs and "edrd" not in kwargs
+    assert kwargs["policy_kwargs"]["activation_fn"] is th.nn.Tanh
+
+
+def test_recurrent_defaults_follow_the_paper_appendix():
+    params = hp.load_hyperparams("ppo_lstm", "spread")  # alias
+    assert params["policy_kwargs"]["lstm_hidden_size"] == 64
+    assert params["policy"] == "MlpLstmPolicy"
+
+
+def test_unknown_algo_and_key_errors_say_what_is_valid():
+    with pytest.raises(hp.HyperparameterError, match="choose one of"):
+        hp.canonical_algo("dqn")
+    with pytest.raises(hp.HyperparameterError, match=r"Unknown hyperparameters \['n_stepz'\].*Valid keys:.*n_steps"):
+        hp.load_hyperparams("ppo", "spread", overrides={"n_stepz": 3})
+    with pytest.raises(hp.HyperparameterError, match="Valid edrd keys"):
+        hp.load_hyperparams("ppo", "spread", overrides=hp.parse_overrides(["edrd.bonus:1"]))
+    with pytest.raises(hp.HyperparameterError, match="Valid keys"):
+        hp.load_hyperparams("a2c", "spread", overrides={"clip_range": 0.1})  # a PPO-only argument
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "n_steps:__import__('os').system('echo pwned')",
+        "policy_kwargs:__import__('os').system('x')",
+        "learning_rate:lambda _: 0.1",
+        "policy_kwargs:{'activation_fn': nn.Tanh()}",
+        "gamma:().__class__.__bases__",
+        "ent_coef:open('/etc/passwd').read()",
+    ],
+)
+def test_code_in_overrides_is_rejected(text):
+    with pytest.raises(ValueError, match="never evaluated|literals"):
+        hp.parse_overrides([text])
+
+
+@pytest.mark.parametrize(
+    "override, match",
+    [
+        ("ent_coef:os.system", "only numbers"),  # parses as a bare word: refused as a value
+        ("learning_rate:exp_0.1", "schedule"),
+        ("policy_kwargs:{'activation_fn':'os.system'}", "activation_fn"),
+        ("policy_kwargs:{'optimizer_class':'subprocess'}", "optimizer_class"),
+        ("policy_kwargs:[1, 2]", "mapping"),
+        ("normalize:'yes'", "normalize"),
+    ],
+)
+def test_strings_that_parse_are_still_checked(override, match):
+    with pytest.raises(hp.HyperparameterError, match=match):
+        hp.load_hyperparams("ppo", "spread", overrides=hp.parse_overrides([override]))
+
+
+def test_literals_schedules_and_activation_names():
+    overrides = hp.parse_overrides(
+        [
+            "learning_rate:lin_1e-3",
+            "n_steps:64",
+            "policy_kwargs:{'net_arch': [32]}",
+            "policy_kwargs.activation_fn:relu",
+            "edrd.bonus_coef:0.5",
+            "normalize:{'norm_obs': True, 'norm_reward': False}",
+        ]
+    )
+    params = hp.load_hyperparams("ppo", "spread", overrides=overrides)
+    kwargs = hp.algo_kwargs("ppo", params)
+    assert isinstance(kwargs["learning_rate"], LinearSchedule)
+    assert kwargs["learning_rate"](1.0) == pytest.approx(1e-3) and kwargs["learning_rate"](0.0) == pytest.approx(0.0)
+    assert kwargs["n_steps"] == 64
+    assert kwargs["policy_kwargs"] == {"net_arch": [32], "activation_fn": th.nn.ReLU, "ortho_init": True}
+    assert params["edrd"]["bonus_coef"] == 0.5 and params["edrd"]["n_updates"] == 5  # the rest of the block kept
+    assert hp.normalize_kwargs(params) == {"norm_obs": True, "norm_reward": False, "gamma": params["gamma"]}
+
+
+def test_precedence_zoo_then_conf_file_then_command_line(tmp_path):
+    zoo = hp.load_hyperparams("ppo", "spread")
+    conf = tmp_path / "conf.yml"
+    conf.write_text(yaml.safe_dump({"spread": {"n_steps": 32, "gamma": 0.9, "edrd": {"bonus_coef": 0.2}}, "default": {"ent_coef": 0.0}}))
+    from_conf = hp.load_hyperparams("ppo", "spread", conf_file=str(conf))
+    assert (from_conf["n_steps"], from_conf["gamma"], from_conf["ent_coef"]) == (32, 0.9, 0.0)
+    assert from_conf["edrd"]["bonus_coef"] == 0.2 and from_conf["edrd"]["loss"] == zoo["edrd"]["loss"]
+    assert from_conf["batch_size"] == zoo["batch_size"]  # untouched keys come from the zoo
+    cli = hp.parse_overrides(["n_steps:16", "edrd.bonus_coef:0.3"])
+    final = hp.load_hyperparams("ppo", "spread", conf_file=str(conf), overrides=cli)
+    assert (final["n_steps"], final["gamma"], final["edrd"]["bonus_coef"]) == (16, 0.9, 0.3)
+
+
+def test_flat_conf_file_and_env_entry_over_default(tmp_path):
+    conf = tmp_path / "flat.yml"
+    conf.write_text("n_envs: 3\nedrd:\n  n_updates: 9\n")
+    params = hp.load_hyperparams("a2c", "communication", conf_file=str(conf))
+    assert params["n_envs"] == 3 and params["edrd"]["n_updates"] == 9
+    zoo = hp.read_yaml(hp.zoo_file("ppo"))
+    assert hp.env_entry(zoo, "spread", "zoo", "ppo")["n_timesteps"] == zoo["spread"]["n_timesteps"]
+    assert hp.env_entry(zoo, "unlisted_env", "zoo", "ppo") == zoo["default"]
+
+
+def test_resolved_config_round_trips_through_yaml(tmp_path):
+    params = hp.load_hyperparams("recurrent_ppo", "spread", overrides=hp.parse_overrides(["clip_range:lin_0.2"]))
+    text = hp.dump_yaml(params)
+    again = hp.load_hyperparams("recurrent_ppo", "spread", base=yaml.safe_load(text))
+    assert again == params

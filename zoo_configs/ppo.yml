@@ -1,0 +1,37 @@
+# PPO with one policy shared by all agents (IPPO-style), rl-zoo3 layout: one entry per env,
+# `default` fills in what an env entry leaves out. Schedules: lin_<x> goes linearly from x to 0.
+# The `edrd:` block sets the reward decomposition and the discriminator (see edrd_sb3/hyperparams.py
+# for every key); `n_demos` follows the paper's Table 1.
+default:
+  policy: MlpPolicy
+  n_envs: 16               # env copies; the VecEnv has n_envs * n_agents slots
+  n_timesteps: 1000000     # agent-steps (summed over slots), as SB3 counts them
+  n_steps: 128
+  batch_size: 1536
+  n_epochs: 10
+  learning_rate: 3.0e-4
+  gamma: 0.99
+  gae_lambda: 0.95         # paper Table 4
+  clip_range: 0.2
+  ent_coef: 0.01
+  vf_coef: 0.5
+  max_grad_norm: 10.0      # paper Table 4
+  normalize: {norm_obs: true, norm_reward: true}   # paper Table 4: feature and reward normalisation
+  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, ortho_init: true}   # paper: 2 fc layers of 64
+  n_demos: 1000            # paper Table 1 (MPE)
+  bc_epochs: 0
+  edrd:
+    mode: edrd
+    sign_aware: true
+    bonus_coef: 0.0
+    n_updates: 5
+    batch_size: 256
+    net_arch: [64, 64]
+    learning_rate: 3.0e-4
+    loss: least_squares
+
+spread:
+  n_timesteps: 5000000
+
+communication:
+  n_timesteps: 5000000
