@@ -25,6 +25,14 @@ class RunPaths:
     def checkpoint(self, timesteps: int) -> str:
         return os.path.join(self.root, f"rl_model_{timesteps}_steps.zip")
 
+    def checkpoint_discriminator(self, timesteps: int) -> str:
+        """The discriminator saved with :meth:`checkpoint` at the same timestep."""
+        return os.path.join(self.root, f"rl_model_discriminator_{timesteps}_steps.pt")
+
+    def checkpoint_vecnormalize(self, timesteps: int) -> str:
+        """The VecNormalize statistics saved with :meth:`checkpoint` (SB3 CheckpointCallback's name)."""
+        return os.path.join(self.root, f"rl_model_vecnormalize_{timesteps}_steps.pkl")
+
     def checkpoints(self) -> List[str]:
         """Checkpoint zips, oldest first."""
         found = glob.glob(os.path.join(self.root, "rl_model_*_steps.zip"))

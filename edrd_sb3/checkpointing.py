@@ -1,0 +1,258 @@
+"""Consistent snapshots of a run (model + discriminator + VecNormalize), interruption and resumption.
+
+A snapshot is three files written atomically, the model last: the policy zip (which carries
+``num_timesteps``), the discriminator state and the ``VecNormalize`` statistics. A periodic checkpoint
+``rl_model_<t>_steps.zip`` has its own ``rl_model_discriminator_<t>_steps.pt`` and
+``rl_model_vecnormalize_<t>_steps.pkl``; ``interrupted.zip`` and the final ``<env>.zip`` go with the
+run's ``discriminator.pt`` and ``vecnormalize.pkl``.
+
+SIGTERM and a first Ctrl-C only *request* a stop: :class:`StopOnRequestCallback` ends ``learn`` at
+the end of the current rollout (so a resumed run collects the same rollouts as an uninterrupted
+one); a second Ctrl-C raises ``KeyboardInterrupt`` at once. Either way train.py saves a snapshot.
+"""
+
+import json
+import os
+import signal
+import threading
+import zipfile
+from dataclasses import dataclass
+from types import FrameType
+from typing import Any, Dict, Optional
+
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.vec_env import VecNormalize
+
+from edrd_sb3.atomic import atomic_path
+from edrd_sb3.discriminator import Discriminator
+from edrd_sb3.runs import RunPaths
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """The files of one consistent snapshot (``vecnormalize`` is ``None`` without normalisation)."""
+
+    model: str
+    discriminator: str
+    vecnormalize: Optional[str]
+
+
+def checkpoint_snapshot(paths: RunPaths, timesteps: int, normalized: bool) -> Snapshot:
+    """Files of the periodic checkpoint at ``timesteps``."""
+    return Snapshot(
+        paths.checkpoint(timesteps),
+        paths.checkpoint_discriminator(timesteps),
+        paths.checkpoint_vecnormalize(timesteps) if normalized else None,
+    )
+
+
+def run_snapshot(paths: RunPaths, model_path: str, normalized: bool) -> Snapshot:
+    """``model_path`` (final or interrupted model) with the run's discriminator and VecNormalize."""
+    return Snapshot(model_path, paths.discriminator, paths.vecnormalize if normalized else None)
+
+
+def save_snapshot(
+    snapshot: Snapshot, model: BaseAlgorithm, discriminator: Discriminator, vec_normalize: Optional[VecNormalize]
+) -> None:
+    """Write the three files atomically, the model last (its presence marks a complete snapshot)."""
+    discriminator.save(snapshot.discriminator)
+    if vec_normalize is not None:
+        if snapshot.vecnormalize is None:
+            raise ValueError("The model trains behind a VecNormalize but the snapshot has no file for it.")
+        with atomic_path(snapshot.vecnormalize, suffix=".pkl") as tmp:
+            vec_normalize.save(tmp)
+    with atomic_path(snapshot.model, suffix=".zip") as tmp:
+        model.save(tmp)
+
+
+def saved_timesteps(model_path: str) -> int:
+    """``num_timesteps`` stored in a model zip, read from its JSON ``data`` (nothing is unpickled)."""
+    try:
+        with zipfile.ZipFile(model_path) as archive:
+            return int(json.loads(archive.read("data"))["num_timesteps"])
+    except (zipfile.BadZipFile, KeyError, ValueError, json.JSONDecodeError) as err:
+        raise ValueError(f"{model_path!r} is not a model zip saved by Stable-Baselines3 ({err}).") from err
+
+
+@dataclass(frozen=True)
+class ResumePoint:
+    """Where ``-i`` continues from.
+
+    :param run: the folder of the run being continued
+    :param snapshot: model, discriminator and VecNormalize to restore (files that exist)
+    :param num_timesteps: timesteps already done
+    :param note: a warning to show (e.g. a model with no discriminator of its own)
+    """
+
+    run: RunPaths
+    snapshot: Snapshot
+    num_timesteps: int
+    note: str = ""
+
+
+def _run_of(folder: str) -> RunPaths:
+    """RunPaths of a run folder, the env name read from its ``args.yml`` (else from ``<env>_<id>``)."""
+    import yaml
+
+    args_file = os.path.join(folder, "args.yml")
+    env = None
+    if os.path.isfile(args_file):
+        with open(args_file, encoding="utf-8") as f:
+            env = (yaml.safe_load(f) or {}).get("env")
+    if env is None:
+        name, _, run_id = os.path.basename(os.path.normpath(folder)).rpartition("_")
+        if not name or not run_id.isdigit():
+            raise ValueError(f"{folder!r} is not a run folder (<log folder>/<algo>/<env>_<id>/ with an args.yml).")
+        env = name
+    return RunPaths(folder, env)
+
+
+def _existing(path: Optional[str]) -> Optional[str]:
+    return path if path is not None and os.path.isfile(path) else None
+
+
+def resume_point(path: str) -> ResumePoint:
+    """
+    What to continue from, given ``-i``: a model zip, or a run folder (then its most advanced model
+    among ``interrupted.zip``, the checkpoints and the final model).
+
+    :param path: a run folder or a model ``.zip`` inside one
+    """
+    path = os.fspath(path)
+    if os.path.isdir(path):
+        run = _run_of(path)
+        candidates = [p for p in [run.interrupted_model, run.final_model, *run.checkpoints()] if os.path.isfile(p)]
+        if not candidates:
+            raise FileNotFoundError(f"{path!r} holds no model to continue from (no interrupted.zip, checkpoint or final model).")
+        model_path = max(candidates, key=saved_timesteps)
+    else:
+        if not os.path.isfile(path) and os.path.isfile(path + ".zip"):
+            path += ".zip"
+        if not os.path.isfile(path):
+            raise FileNotFoundError(f"No model or run folder at {path!r}; pass a run folder or a .zip in one.")
+        model_path = path
+        run = _run_of(os.path.dirname(os.path.abspath(path)))
+    steps = saved_timesteps(model_path)
+    note = ""
+    if os.path.basename(model_path).startswith("rl_model_"):
+        snapshot = Snapshot(
+            model_path, run.checkpoint_discriminator(steps), _existing(run.checkpoint_vecnormalize(steps))
+        )
+    else:
+        snapshot = Snapshot(model_path, run.discriminator, _existing(run.vecnormalize))
+        if os.path.abspath(model_path) == os.path.abspath(run.best_model):
+            note = "best_model.zip has no discriminator/VecNormalize of its own: using the run's latest ones."
+    if not os.path.isfile(snapshot.discriminator):
+        raise FileNotFoundError(
+            f"{model_path!r} has no matching discriminator ({snapshot.discriminator}); continue from a run folder instead."
+        )
+    return ResumePoint(run, snapshot, steps, note)
+
+
+# -- interruption ----------------------------------------------------------------------------------
+class StopRequest:
+    """
+    While active, SIGTERM and the first SIGINT (Ctrl-C) set :attr:`requested` instead of killing
+    the process; a second SIGINT raises ``KeyboardInterrupt``. Restores the previous handlers on exit.
+    Signals can only be caught in the main thread; elsewhere this does nothing.
+    """
+
+    def __init__(self) -> None:
+        self.requested: Optional[str] = None
+        self._previous: Dict[int, Any] = {}
+
+    def _handle(self, signum: int, frame: Optional[FrameType]) -> None:
+        name = signal.Signals(signum).name
+        if signum == signal.SIGINT and self.requested is not None:
+            raise KeyboardInterrupt
+        self.requested = name
+        print(f"\n{name} received: stopping at the end of this rollout and saving (Ctrl-C again to stop now).", flush=True)
+
+    def __enter__(self) -> "StopRequest":
+        if threading.current_thread() is threading.main_thread():
+            for signum in (signal.SIGINT, signal.SIGTERM):
+                self._previous[signum] = signal.signal(signum, self._handle)
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        for signum, handler in self._previous.items():
+            signal.signal(signum, handler)
+        self._previous.clear()
+
+
+class StopOnRequestCallback(BaseCallback):
+    """
+    Ends ``learn`` at the last step of the current rollout once ``stop.requested`` is set (at once
+    for algorithms without a rollout buffer).
+
+    :param stop: the :class:`StopRequest` to watch
+    """
+
+    def __init__(self, stop: StopRequest, verbose: int = 0):
+        super().__init__(verbose)
+        self.stop = stop
+        self.in_rollout = False
+        self.rollout_start = 0
+
+    def _on_rollout_start(self) -> None:
+        self.in_rollout = True
+        self.rollout_start = self.num_timesteps
+
+    def _on_rollout_end(self) -> None:
+        self.in_rollout = False
+
+    def discard_partial_rollout(self) -> int:
+        """
+        After a ``KeyboardInterrupt`` in the middle of a rollout, set ``model.num_timesteps`` back to
+        the rollout's start: those steps were never trained on, and a resumed run then collects the
+        same rollouts (and stops at the same final count) as an uninterrupted one. Returns the
+        number of steps discarded.
+        """
+        if not self.in_rollout or self.model is None:
+            return 0
+        discarded = self.model.num_timesteps - self.rollout_start
+        self.model.num_timesteps = self.rollout_start
+        self.in_rollout = False
+        return discarded
+
+    def _on_step(self) -> bool:
+        if self.stop.requested is None:
+            return True
+        buffer = getattr(self.model, "rollout_buffer", None)
+        if buffer is None:
+            return False
+        # on_step runs before the step is added to the buffer: pos == size - 1 is the rollout's last step.
+        return buffer.pos < buffer.buffer_size - 1
+
+
+class SnapshotCallback(BaseCallback):
+    """
+    Every ``save_freq`` model timesteps, save a consistent checkpoint (model, discriminator,
+    VecNormalize) into the run folder.
+
+    :param save_freq: in model timesteps (agent-slot steps, ``model.num_timesteps``); 0 or less: never
+    :param paths: the run folder
+    :param discriminator: the discriminator of the model's EDRD wrapper
+    """
+
+    def __init__(self, save_freq: int, paths: RunPaths, discriminator: Discriminator, verbose: int = 0):
+        super().__init__(verbose)
+        self.save_freq = int(save_freq)
+        self.paths = paths
+        self.discriminator = discriminator
+        self.last_save = 0
+
+    def _init_callback(self) -> None:
+        self.last_save = self.num_timesteps
+
+    def _on_step(self) -> bool:
+        if self.save_freq > 0 and self.num_timesteps // self.save_freq > self.last_save // self.save_freq:
+            self.last_save = self.num_timesteps
+            vec_normalize = self.model.get_vec_normalize_env()
+            snapshot = checkpoint_snapshot(self.paths, self.num_timesteps, vec_normalize is not None)
+            save_snapshot(snapshot, self.model, self.discriminator, vec_normalize)
+            if self.verbose >= 1:
+                print(f"Saved checkpoint {snapshot.model}")
+        return True
+

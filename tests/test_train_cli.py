@@ -1,0 +1,128 @@
+"""``python -m edrd_sb3.train`` end to end with tiny budgets: files, interruption, resumption, algos."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import torch as th
+import yaml
+
+from edrd_sb3 import collect_demonstrations, save_demonstrations, train
+from edrd_sb3.checkpointing import StopOnRequestCallback, saved_timesteps
+from edrd_sb3.runs import RunPaths
+
+# 2 copies x 3 agents = 6 slots, 32 steps per rollout: 192 timesteps per rollout.
+TINY = ["-params", "n_envs:2", "n_steps:32", "edrd.n_updates:2", "edrd.batch_size:64"]
+TINY_PPO = ["-params", "batch_size:96", "n_epochs:1"]
+ROLLOUT = 2 * 3 * 32
+
+
+@pytest.fixture(scope="module")
+def tiny_demos(tmp_path_factory):
+    """50 expert steps on spread, so no test collects the zoo's 1000."""
+    path = tmp_path_factory.mktemp("demos") / "spread.npz"
+    return save_demonstrations(str(path), collect_demonstrations("spread", 50, seed=0, progress=False))
+
+
+def run(tmp_path, demos, *extra, algo="ppo", n=4 * ROLLOUT):
+    argv = ["--algo", algo, "--env", "spread", "-n", str(n), "-f", str(tmp_path), "--demos", demos, "--verbose", "0"]
+    tiny = TINY + (TINY_PPO if algo != "a2c" else [])
+    return train.main(argv + ["--eval-freq", "0", "--final-eval-episodes", "0", *tiny, *extra])
+
+
+def test_smoke_run_writes_every_file(tmp_path, tiny_demos):
+    summary = run(
+        tmp_path, tiny_demos, "--eval-freq", str(2 * ROLLOUT), "--eval-episodes", "2", "--save-freq", str(2 * ROLLOUT),
+        "--final-eval-episodes", "2", "--bc-epochs", "1",
+    )
+    paths = RunPaths(summary["run_folder"], "spread")
+    assert summary["run_folder"] == os.path.join(str(tmp_path), "ppo", "spread_1")
+    for name in ("final_model", "best_model", "discriminator", "vecnormalize", "demonstrations", "config", "args",
+                 "command", "monitor", "evaluations"):
+        assert os.path.isfile(getattr(paths, name)), name
+    assert [saved_timesteps(p) for p in paths.checkpoints()] == [2 * ROLLOUT, 4 * ROLLOUT]
+    assert os.path.isfile(paths.checkpoint_discriminator(2 * ROLLOUT))
+    assert os.path.isfile(paths.checkpoint_vecnormalize(2 * ROLLOUT))
+    assert summary["num_timesteps"] == 4 * ROLLOUT and summary["interrupted"] is None
+    assert 0.0 <= summary["bc_val_accuracy"] <= 1.0 and np.isfinite(summary["final_mean_team_return"])
+    config = yaml.safe_load(open(paths.config))
+    assert config["n_envs"] == 2 and config["edrd"]["n_updates"] == 2 and config["n_demos"] == 1000
+    assert "edrd_sb3.train" in open(paths.command).read()
+    assert len(np.load(paths.evaluations)["timesteps"]) == 2
+    assert not [f for f in os.listdir(paths.root) if f.startswith(".tmp-")]  # atomic writes left nothing behind
+
+
+class _RaiseAt(StopOnRequestCallback):
+    """Raises KeyboardInterrupt in the middle of the third rollout, like a Ctrl-C would."""
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps >= 2 * ROLLOUT + 60:
+            raise KeyboardInterrupt
+        return super()._on_step()
+
+
+def test_interrupt_then_resume_reaches_the_same_budget_with_the_saved_discriminator(tmp_path, tiny_demos, monkeypatch):
+    with monkeypatch.context() as patch:
+        patch.setattr(train, "StopOnRequestCallback", _RaiseAt)
+        first = run(tmp_path, tiny_demos)
+    paths = RunPaths(first["run_folder"], "spread")
+    assert first["interrupted"] == "KeyboardInterrupt" and first["model"] == paths.interrupted_model
+    # The unfinished rollout is dropped, so the saved count is a rollout boundary.
+    assert saved_timesteps(paths.interrupted_model) == 2 * ROLLOUT
+    saved = th.load(paths.discriminator, weights_only=True)["networks"]
+
+    seen = {}
+    original_init = train.EDRDCallback._init_callback
+
+    def record(self):
+        original_init(self)
+        seen["networks"] = {k: v.clone() for k, v in self.wrapper.discriminator.networks.state_dict().items()}
+        seen["obs_count"] = self.model.get_vec_normalize_env().obs_rms.count
+
+    monkeypatch.setattr(train.EDRDCallback, "_init_callback", record)
+    second = train.main(["-i", paths.root, "-f", str(tmp_path), "--verbose", "0", "--final-eval-episodes", "0", "--eval-freq", "0"])
+    assert second["num_timesteps"] == 4 * ROLLOUT  # what the uninterrupted run reaches
+    assert second["run_folder"].endswith("spread_2")
+    assert all(th.equal(seen["networks"][k], saved[k]) for k in saved)
+    from edrd_sb3.experts.sb3_policy import load_vecnormalize
+
+    # Restored statistics; learn()'s first reset then adds one observation per slot (6), as SB3 always does.
+    assert seen["obs_count"] == pytest.approx(load_vecnormalize(paths.vecnormalize).obs_rms.count + 6)
+    resumed_config = yaml.safe_load(open(RunPaths(second["run_folder"], "spread").config))
+    assert resumed_config == yaml.safe_load(open(paths.config))  # hyperparameters carried over
+
+
+def test_sigterm_saves_and_exits_cleanly(tmp_path, tiny_demos):
+    cmd = [sys.executable, "-m", "edrd_sb3.train", "--algo", "a2c", "--env", "spread", "-n", "10000000", "-f", str(tmp_path),
+           "--demos", tiny_demos, "--verbose", "0", "--eval-freq", "0", "-params", "n_envs:2", "n_steps:5"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    monitor = os.path.join(str(tmp_path), "a2c", "spread_1", "monitor.csv")
+    deadline = time.time() + 120
+    while time.time() < deadline and proc.poll() is None:
+        if os.path.isfile(monitor) and len(open(monitor).readlines()) > 4:  # a few episodes done: training runs
+            break
+        time.sleep(0.5)
+    proc.send_signal(signal.SIGTERM)
+    out, _ = proc.communicate(timeout=120)
+    assert proc.returncode == 0, out
+    paths = RunPaths(os.path.join(str(tmp_path), "a2c", "spread_1"), "spread")
+    assert "SIGTERM received" in out and "Continue with" in out
+    assert os.path.isfile(paths.interrupted_model) and os.path.isfile(paths.discriminator)
+    assert saved_timesteps(paths.interrupted_model) % (2 * 3 * 5) == 0
+    assert not os.path.isfile(paths.final_model)
+
+
+def test_recurrent_ppo_smoke_with_bc(tmp_path, tiny_demos):
+    summary = run(tmp_path, tiny_demos, "--bc-epochs", "1", "-params", "policy_kwargs.lstm_hidden_size:8", algo="ppo_lstm", n=ROLLOUT)
+    assert summary["algo"] == "recurrent_ppo" and summary["num_timesteps"] == ROLLOUT
+    assert os.path.isfile(os.path.join(summary["run_folder"], "spread.zip"))
+
+
+def test_a2c_gail_smoke(tmp_path, tiny_demos):
+    summary = run(tmp_path, tiny_demos, "--reward", "gail", algo="a2c", n=ROLLOUT)
+    assert summary["reward"] == "gail" and summary["num_timesteps"] == ROLLOUT
+    assert "discriminator_d_expert" in summary
