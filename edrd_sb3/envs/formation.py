@@ -16,7 +16,7 @@ from gymnasium import spaces
 from pettingzoo.utils.env import ParallelEnv
 
 from edrd_sb3.envs.registry import EnvSpec, register_env
-from edrd_sb3.experts.ecbs import MOVES, bfs_distances
+from edrd_sb3.experts.ecbs import MOVES, bfs_distances_many
 
 Cell = Tuple[int, int]
 
@@ -27,7 +27,7 @@ PAPER_DEMO_COUNTS = {32: 64, 64: 128, 128: 256, 256: 512, 512: 1024}
 REWARD_PRESETS = ("R0", "R1", "R2", "R3")
 MAP_POOLS = ("train", "eval")
 
-_CACHE_BYTES = 32 * 2**20  # per env: generated maps + goal-distance tables kept for re-use
+_CACHE_BYTES = 64 * 2**20  # per env: generated maps + goal-distance tables kept for re-use
 
 
 def demo_count(map_size: int) -> int:
@@ -292,11 +292,13 @@ class FormationEnv(ParallelEnv):
         for i, (s, g) in enumerate(zip(starts, goals)):
             if not (free[tuple(s)] and free[tuple(g)]):
                 raise ValueError(f"Map {index}: agent {i}'s start {s} or goal {g} is an obstacle.")
-        dist = np.stack([bfs_distances(free, tuple(g)) for g in goals])
+        dist = bfs_distances_many(free, [tuple(g) for g in goals])
+        if dist.max() < np.iinfo(np.int16).max:
+            dist = dist.astype(np.int16)  # halves the cache footprint; always the case on paper maps
         for i, s in enumerate(starts):
             if dist[i][tuple(s)] < 0:
                 raise ValueError(f"Map {index} is unsolvable: agent {i} cannot reach {goals[i]} from {s}.")
-        padded = np.pad(obstacles.astype(np.float32), self.view_size // 2, constant_values=1.0).ravel()
+        padded = np.pad(obstacles.astype(np.uint8), self.view_size // 2, constant_values=1).ravel()
         entry = (obstacles, dist, padded)
         self._cache[index] = entry
         entry_bytes = obstacles.nbytes + dist.nbytes + padded.nbytes
