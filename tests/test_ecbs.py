@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from edrd_sb3.envs.formation import FormationEnv
 from edrd_sb3.experts.base import Expert
-from edrd_sb3.experts.ecbs import bfs_distances, plan_paths, validate_plan
+from edrd_sb3.experts.ecbs import bfs_distances, plan_paths, retime_for_formation, validate_plan
 from edrd_sb3.experts.formation_expert import FormationExpert
 
 
@@ -194,3 +194,38 @@ def test_expert_interface_replays_and_replans():
     assert infos["agent_0"]["success"] == 1.0
     # the expert stays once at the goal
     assert set(expert.act({a: None for a in env.possible_agents}).values()) == {0}
+
+
+def test_retiming_waits_for_a_lagging_agent_without_lengthening_the_plan():
+    free = np.ones((4, 6), dtype=bool)
+    formation = [(0, 0), (0, -1)]
+    # agent_1 takes a detour (down and back up), agent_0 goes straight and would run ahead.
+    paths = [
+        [(0, 5), (0, 4), (0, 3), (0, 2), (0, 2), (0, 2)],
+        [(0, 4), (1, 4), (1, 3), (1, 2), (1, 1), (0, 1)],
+    ]
+    starts, goals = [(0, 5), (0, 4)], [(0, 2), (0, 1)]
+    validate_plan(free, starts, goals, paths)
+    retimed = retime_for_formation(paths, formation)
+    validate_plan(free, starts, goals, retimed)
+    assert len(retimed[0]) == len(paths[0])
+    assert [c for k, c in enumerate(retimed[0]) if k == 0 or c != retimed[0][k - 1]] == [(0, 5), (0, 4), (0, 3), (0, 2)]
+
+    def loss(plan):
+        return sum(abs(a[1] - b[1] - 1) + abs(a[0] - b[0]) for a, b in zip(*plan))
+
+    assert loss(retimed) < loss(paths)
+
+
+def test_formation_guided_plans_keep_the_team_together():
+    env = FormationEnv(map_size=64, obstacle_density=0.05)
+    losses = []
+    for seed in range(3):
+        obs, _ = env.reset(seed=seed)
+        expert = FormationExpert(env)
+        expert.reset(env, obs)
+        while env.agents:
+            obs, _, _, _, infos = env.step(expert.act(obs))
+        assert infos["agent_0"]["success"] == 1.0
+        losses.append(infos["agent_0"]["formation_loss"])
+    assert np.mean(losses) < 1.0

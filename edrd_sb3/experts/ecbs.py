@@ -286,7 +286,9 @@ def _low_level(
 ) -> Tuple[List[int], int]:
     """
     Focal space-time A* for one agent. Focal = open nodes with ``f <= w * f_min``, ordered by
-    (conflicts with ``table``, f, deeper first, formation deviation from ``guide``).
+    (conflicts with ``table``, f, deeper first, formation deviation from ``guide``); an agent whose
+    guide has a slot trajectory to follow (the other agents are planned) ranks the deviation before
+    f instead, so it stays in formation as long as the focal bound allows.
 
     After the last time any constraint or other agent's move refers to, the world is static, so
     states later than that are merged per cell: the search space is finite and an infeasible
@@ -306,6 +308,7 @@ def _low_level(
         max(blocked_from.values(), default=0),
         table.last_time if table is not None else 0,
     )
+    follow = guide is not None and guide.slots is not None
     counter = itertools.count()
     focal: List[tuple] = []
     pending: Dict[int, List[tuple]] = defaultdict(list)  # f -> open nodes above the focal bound
@@ -320,7 +323,10 @@ def _low_level(
     def push(conflicts: int, f: int, t: int, cell: int) -> None:
         nonlocal n_open
         dev = 0.0 if guide is None else guide.deviation(cell, t)
-        node = (conflicts, f, -t, dev, next(counter), cell)
+        if follow:
+            node = (conflicts, dev, f, -t, next(counter), cell)
+        else:
+            node = (conflicts, f, -t, dev, next(counter), cell)
         f_count[f] += 1
         n_open += 1
         if f <= bound:
@@ -331,7 +337,9 @@ def _low_level(
     push(0, f_min, 0, start)
     while n_open:
         if focal:
-            conflicts, f, neg_t, _, _, cell = heapq.heappop(focal)
+            node = heapq.heappop(focal)
+            conflicts, cell = node[0], node[5]
+            f, neg_t = (node[2], node[3]) if follow else (node[1], node[2])
             f_count[f] -= 1
             n_open -= 1
             t = -neg_t
@@ -490,6 +498,60 @@ def _prioritized(grid: _Grid, budget: _Budget, w: float) -> List[List[int]]:
     raise _NoPath
 
 
+def retime_for_formation(paths: Sequence[Path], formation: Sequence[Cell], max_agents: int = 6) -> List[Path]:
+    """
+    Re-time a plan so the team stays closer to ``formation``: keep every agent's route (its sequence
+    of cells) and insert waits, step by step choosing which agents advance so the next step's
+    formation loss is smallest, without conflicts and without lengthening the makespan (an agent
+    whose remaining route needs all the remaining time always advances). Falls back to ``paths``
+    unchanged when the greedy choice gets stuck.
+
+    :param paths: a valid plan, all paths of one length (as :func:`plan_paths` returns them)
+    :param formation: ``(row, col)`` slot offset of each agent
+    :param max_agents: above this team size the ``2**n`` choices per step are not tried
+    :return: the re-timed plan, same length and same routes
+    """
+    n = len(paths)
+    if n < 2 or n > max_agents:
+        return [list(p) for p in paths]
+    horizon = len(paths[0]) - 1
+    routes = []
+    for path in paths:
+        route = list(path)
+        while len(route) > 1 and route[-1] == route[-2]:
+            route.pop()
+        routes.append(route)
+    centred = np.asarray(formation, dtype=float) - np.asarray(formation, dtype=float).mean(axis=0)
+    choices = list(itertools.product((1, 0), repeat=n))
+    index = [0] * n
+    out: List[Path] = [[route[0]] for route in routes]
+    for t in range(horizon):
+        here = [routes[i][index[i]] for i in range(n)]
+        best, best_key = None, None
+        for choice in choices:
+            nxt_index = [min(index[i] + choice[i], len(routes[i]) - 1) for i in range(n)]
+            if any(choice[i] and index[i] == len(routes[i]) - 1 for i in range(n)):
+                continue  # already at the goal: advancing is not a choice
+            if any(len(routes[i]) - 1 - nxt_index[i] > horizon - t - 1 for i in range(n)):
+                continue  # would arrive after the makespan
+            cells = [routes[i][nxt_index[i]] for i in range(n)]
+            if len(set(cells)) < n or any(
+                cells[i] == here[j] and cells[j] == here[i] and i != j for i in range(n) for j in range(n)
+            ):
+                continue
+            pos = np.asarray(cells, dtype=float)
+            loss = float(np.linalg.norm(pos - pos.mean(axis=0) - centred, axis=1).sum())
+            key = (round(loss, 9), -sum(choice))
+            if best_key is None or key < best_key:
+                best, best_key = nxt_index, key
+        if best is None:
+            return [list(p) for p in paths]
+        index = best
+        for i in range(n):
+            out[i].append(routes[i][index[i]])
+    return out
+
+
 def plan_paths(
     free: np.ndarray,
     starts: Sequence[Cell],
@@ -501,6 +563,7 @@ def plan_paths(
     fallback_time_limit: float = 30.0,
     formation: Optional[Sequence[Cell]] = None,
     heuristics: Optional[Sequence[np.ndarray]] = None,
+    retime: bool = True,
 ) -> PlanResult:
     """
     Collision-free paths for all agents, by ECBS with a prioritized-planning fallback.
@@ -516,6 +579,8 @@ def plan_paths(
         ``max_expansions`` still yields a plan)
     :param formation: optional ``(row, col)`` slot offsets, one per agent: the low level then breaks
         ties towards the cell that completes the formation of the other agents' paths
+    :param retime: with ``formation``, insert waits within the makespan to keep the formation
+        (:func:`retime_for_formation`)
     :param heuristics: optional goal-distance tables (:func:`bfs_distances` from each goal), reused
         when the caller already has them
     :return: a validated :class:`PlanResult`
@@ -560,6 +625,10 @@ def plan_paths(
     horizon = max(len(p) for p in flat_paths)
     paths = [[grid.cell(c) for c in p] + [grid.cell(p[-1])] * (horizon - len(p)) for p in flat_paths]
     validate_plan(free, starts, goals, paths)
+    if formation is not None and retime:
+        retimed = retime_for_formation(paths, formation)
+        validate_plan(free, starts, goals, retimed)
+        paths = retimed
     return PlanResult(
         paths=paths,
         method=method,
