@@ -37,6 +37,7 @@ def main() -> None:
         "--episodes", nargs="*", default=["32:10", "64:10", "128:5", "256:2", "512:1"], help="size:episodes per density"
     )
     parser.add_argument("--w", type=float, default=1.3)
+    parser.add_argument("--fallback-maps", type=int, default=2, help="512x512 maps planned with a tiny ECBS budget")
     args = parser.parse_args()
     print("command: python " + " ".join(shlex.quote(a) for a in sys.argv))
 
@@ -59,6 +60,21 @@ def main() -> None:
                 f"wall median {statistics.median(times):.2f} s max {max(times):.2f} s, "
                 f"makespan median {statistics.median(makespans):.0f}"
             )
+
+    for density in PAPER_DENSITIES if args.fallback_maps else ():
+        env = FormationEnv(map_size=512, obstacle_density=density)
+        times, methods = [], []
+        for k in range(args.fallback_maps):
+            obs, _ = env.reset(seed=k, options={"map_index": k})
+            expert = FormationExpert(env, w=args.w, max_expansions=10)
+            tic = time.perf_counter()
+            expert.reset(env, obs)
+            times.append(time.perf_counter() - tic)
+            methods.append(expert.plan.method)
+        print(
+            f"fallback 512x512 d={density} (max_expansions=10): methods {sorted(set(methods))}, "
+            f"valid plans {len(methods)}/{len(methods)}, wall max {max(times):.2f} s"
+        )
 
     for size, n_episodes in parse_counts(args.episodes).items():
         if size not in PAPER_MAP_SIZES:
