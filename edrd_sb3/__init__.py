@@ -1,7 +1,7 @@
 """EDRD for Stable-Baselines3: expert demonstrations guide the decomposition of a team reward."""
 
 from edrd_sb3.callbacks import EDRDCallback
-from edrd_sb3.collect import collect_demonstrations
+from edrd_sb3.collection import collect_demonstrations
 from edrd_sb3.demos import Demonstrations, DemonstrationError, load_demonstrations, save_demonstrations
 from edrd_sb3.discriminator import Discriminator
 from edrd_sb3.envs import get_env_spec, list_envs, make_parallel_env, register_env

@@ -4,7 +4,7 @@ Training sees the decomposed (EDRD) reward and a VecEnv with one slot per agent;
 team achieves. :func:`evaluate_team_policy` plays whole episodes of the PettingZoo env itself with
 the shared policy acting for every agent (:class:`~edrd_sb3.experts.sb3_policy.SB3PolicyExpert`)
 and scores each episode by the env's own rewards: the team return is the mean over agents of the
-rewards of a step, summed over the episode (see :func:`edrd_sb3.collect.run_episode`).
+rewards of a step, summed over the episode (see :func:`edrd_sb3.collection.run_episode`).
 :class:`TeamEvalCallback` does this periodically during ``model.learn``.
 """
 
@@ -20,7 +20,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.atomic import atomic_path
-from edrd_sb3.collect import run_episode
+from edrd_sb3.collection import run_episode
 from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
 from edrd_sb3.experts.sb3_policy import SB3PolicyExpert
 from edrd_sb3.runs import RunPaths
@@ -34,7 +34,7 @@ IGNORED_INFO_KEYS = ("TimeLimit.truncated", "terminal_observation", "episode", "
 
 class EpisodeRecorder(BaseParallelWrapper):
     """
-    Keeps what :func:`~edrd_sb3.collect.run_episode` does not return: the infos of the last step
+    Keeps what :func:`~edrd_sb3.collection.run_episode` does not return: the infos of the last step
     and, with ``record_frames=True``, one ``env.render()`` frame after the reset and every step.
 
     :param env: the PettingZoo ParallelEnv to record (built with ``render_mode="rgb_array"`` for frames)

@@ -7,7 +7,7 @@ import pytest
 
 from edrd_sb3 import collect_demonstrations, load_demonstrations, make_vec_env, save_demonstrations
 from edrd_sb3.collect import main as collect_main
-from edrd_sb3.collect import select_episodes
+from edrd_sb3.collection import select_episodes
 from edrd_sb3.demos import DemonstrationError, Demonstrations
 
 from conftest import make_demos

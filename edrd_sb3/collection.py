@@ -1,0 +1,118 @@
+"""Run an expert in a PettingZoo env and keep its joint steps as demonstrations (CLI: ``edrd_sb3.collect``)."""
+
+import math
+from typing import Any, Dict, List, Optional, Sequence
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from edrd_sb3.demos import Demonstrations, describe_space
+from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
+from edrd_sb3.experts.base import Expert
+from edrd_sb3.layout import default_agent_type
+
+
+def run_episode(env: Any, expert: Expert, seed: Optional[int]) -> Dict[str, Any]:
+    """One episode of ``expert`` in a PettingZoo ParallelEnv: stacked obs, actions and team return."""
+    agents = list(env.possible_agents)
+    observations, _ = env.reset(seed=seed)
+    expert.reset(env, observations, seed)
+    obs_rows: List[np.ndarray] = []
+    act_rows: List[np.ndarray] = []
+    team_return = 0.0
+    while env.agents:
+        actions = expert.act(observations)
+        missing = [a for a in env.agents if a not in actions]
+        if missing:
+            raise ValueError(f"The expert returned no action for {missing}.")
+        obs_rows.append(np.stack([np.asarray(observations[a]) for a in agents]))
+        act_rows.append(np.stack([np.asarray(actions[a]) for a in agents]))
+        observations, rewards, terminations, truncations, _ = env.step({a: actions[a] for a in env.agents})
+        team_return += float(np.mean([rewards[a] for a in agents if a in rewards]))
+        if all(terminations.get(a, False) or truncations.get(a, False) for a in agents):
+            break
+    return {"obs": np.stack(obs_rows), "actions": np.stack(act_rows), "return": team_return}
+
+
+def select_episodes(returns: Sequence[float], min_return: Optional[float], top_frac: Optional[float]) -> List[int]:
+    """Indices of the episodes kept by the filters (paper §5.1: low-return episodes are dropped)."""
+    if top_frac is not None and not 0.0 < top_frac <= 1.0:
+        raise ValueError(f"top_frac must be in (0, 1], got {top_frac}.")
+    kept = [i for i, r in enumerate(returns) if min_return is None or r >= min_return]
+    if top_frac is not None and kept:
+        n_keep = max(1, math.ceil(top_frac * len(returns)))
+        kept = sorted(sorted(kept, key=lambda i: returns[i], reverse=True)[:n_keep])
+    return kept
+
+
+def collect_demonstrations(
+    env: EnvLike,
+    n_demos: int,
+    expert: Optional[Expert] = None,
+    env_kwargs: Optional[Dict[str, Any]] = None,
+    seed: int = 0,
+    min_return: Optional[float] = None,
+    top_frac: Optional[float] = None,
+    max_episodes: int = 100_000,
+    progress: bool = True,
+    expert_kind: Optional[str] = None,
+) -> Demonstrations:
+    """
+    Run ``expert`` until ``n_demos`` joint steps from episodes that pass the filters are gathered.
+
+    :param env: registry name, PettingZoo ParallelEnv or factory (padded like :func:`make_vec_env`)
+    :param n_demos: number of demonstrations (joint steps of all agents) to return
+    :param expert: the demonstrator (default: the registered env's built-in expert)
+    :param seed: episode ``k`` is reset with ``seed + k``
+    :param min_return: drop episodes whose team return is below this
+    :param top_frac: keep only this fraction of the best episodes (by team return)
+    :param max_episodes: give up (with an error) after that many episodes
+    """
+    if n_demos < 1:
+        raise ValueError(f"n_demos must be at least 1, got {n_demos}.")
+    par_env = make_parallel_env(env, env_kwargs)
+    spec = env_spec_or_none(env)
+    if expert is None:
+        if spec is None or spec.expert is None:
+            raise ValueError(
+                "This env has no built-in expert: pass `expert=` (an edrd_sb3.experts.Expert) or, on the command "
+                "line, --expert path/to/model.zip."
+            )
+        expert = spec.expert(par_env)
+        expert_kind = expert_kind or type(expert).__name__
+    episodes: List[Dict[str, Any]] = []
+    kept: List[int] = []
+    bar = tqdm(total=n_demos, desc="collecting demonstrations", unit="step", disable=not progress)
+    while sum(len(episodes[i]["obs"]) for i in kept) < n_demos:
+        if len(episodes) >= max_episodes:
+            raise RuntimeError(
+                f"Only {sum(len(episodes[i]['obs']) for i in kept)} of {n_demos} steps passed the filters after "
+                f"{max_episodes} episodes: loosen --min-return / --top-frac."
+            )
+        episodes.append(run_episode(par_env, expert, seed + len(episodes)))
+        kept = select_episodes([ep["return"] for ep in episodes], min_return, top_frac)
+        bar.n = min(n_demos, sum(len(episodes[i]["obs"]) for i in kept))
+        bar.refresh()
+    bar.close()
+    par_env.close()
+    obs = np.concatenate([episodes[i]["obs"] for i in kept])[:n_demos]
+    actions = np.concatenate([episodes[i]["actions"] for i in kept])[:n_demos]
+    episode = np.concatenate([np.full(len(episodes[i]["obs"]), k) for k, i in enumerate(kept)])[:n_demos]
+    first = par_env.possible_agents[0]
+    all_returns = [ep["return"] for ep in episodes]
+    meta = {
+        "env_id": env if isinstance(env, str) else type(par_env.unwrapped).__name__,
+        "env_kwargs": {**(spec.default_kwargs if spec else {}), **(env_kwargs or {})},
+        "agent_names": list(par_env.possible_agents),
+        "agent_types": [default_agent_type(a) for a in par_env.possible_agents],
+        "observation_space": describe_space(par_env.observation_space(first)),
+        "action_space": describe_space(par_env.action_space(first)),
+        "expert": expert_kind or type(expert).__name__,
+        "seed": seed,
+        "episode_returns": [all_returns[i] for i in kept],
+        "n_episodes_run": len(episodes),
+        "mean_return_all_episodes": float(np.mean(all_returns)),
+        "filter": {"min_return": min_return, "top_frac": top_frac},
+    }
+    actions = actions.astype(np.int64) if np.issubdtype(actions.dtype, np.integer) else actions.astype(np.float32)
+    return Demonstrations(obs.astype(np.float32), actions, episode.astype(np.int64), meta)
