@@ -236,7 +236,8 @@ def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
     for key in ("n_envs", "n_timesteps", "n_demos", "bc_epochs"):
         value = hyperparams.get(key)
         if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0):
-            raise HyperparameterError(f"`{key}` must be a non-negative number, got {value!r}.")
+            hint = " (YAML reads 1e6 as a string: write 1.0e+6 or 1000000)" if isinstance(value, str) else ""
+            raise HyperparameterError(f"`{key}` must be a non-negative number, got {value!r}{hint}.")
     if int(hyperparams.get("n_envs", 1)) < 1:
         raise HyperparameterError("`n_envs` must be at least 1.")
     for key in ("policy_kwargs", "env_kwargs"):

@@ -12,7 +12,7 @@ import torch as th
 import yaml
 
 from edrd_sb3 import collect_demonstrations, save_demonstrations, train
-from edrd_sb3.checkpointing import StopOnRequestCallback, saved_timesteps
+from edrd_sb3.checkpointing import StopOnRequestCallback, resume_point, saved_timesteps
 from edrd_sb3.runs import RunPaths
 
 # 2 copies x 3 agents = 6 slots, 32 steps per rollout: 192 timesteps per rollout.
@@ -54,6 +54,10 @@ def test_smoke_run_writes_every_file(tmp_path, tiny_demos):
     assert "edrd_sb3.train" in open(paths.command).read()
     assert len(np.load(paths.evaluations)["timesteps"]) == 2
     assert not [f for f in os.listdir(paths.root) if f.startswith(".tmp-")]  # atomic writes left nothing behind
+    # -i picks the most advanced model of a folder; a checkpoint goes with its own discriminator.
+    assert resume_point(paths.root).snapshot.model == paths.final_model
+    point = resume_point(paths.checkpoints()[0])
+    assert point.num_timesteps == 2 * ROLLOUT and point.snapshot.discriminator == paths.checkpoint_discriminator(2 * ROLLOUT)
 
 
 class _RaiseAt(StopOnRequestCallback):

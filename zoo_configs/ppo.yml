@@ -19,7 +19,10 @@ default:
   normalize: {norm_obs: true, norm_reward: true}   # paper Table 4: feature and reward normalisation
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, ortho_init: true}   # paper: 2 fc layers of 64
   n_demos: 1000            # paper Table 1 (MPE)
-  bc_epochs: 0
+  # Behaviour-cloning warm start on the demonstrations (benchmarks/spread_edrd_vs_team.py bc, spread,
+  # 100 eval episodes): 0 epochs -66.3, 50 -38.0, 200 -33.2, 500 -31.4 (7 s); then 1M PPO steps
+  # keep ~-30.5 (team and EDRD alike) where PPO from scratch plateaus near -36.
+  bc_epochs: 500
   edrd:
     mode: edrd
     sign_aware: true
