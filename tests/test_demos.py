@@ -105,6 +105,18 @@ def test_collect_cli_writes_a_loadable_file(tmp_path, capsys):
     assert demos.meta["agent_names"] == ["speaker_0", "listener_0"] and demos.meta["seed"] == 3
 
 
+def test_collect_cli_with_a_saved_sb3_policy(tmp_path, capsys):
+    from stable_baselines3 import PPO
+
+    venv, _ = make_vec_env("spread", n_envs=2, seed=0)
+    model_path = str(tmp_path / "policy.zip")
+    PPO("MlpPolicy", venv, n_steps=16, batch_size=96, seed=0).learn(96).save(model_path)
+    out = str(tmp_path / "from_policy.npz")
+    collect_main(["--env", "spread", "--expert", model_path, "-n", "30", "-o", out, "--no-progress"])
+    demos = load_demonstrations(out, env="spread")
+    assert len(demos) == 30 and demos.meta["expert"].startswith("sb3:")
+
+
 def test_collect_without_an_expert_says_what_to_do(team_env_factory):
     with pytest.raises(ValueError, match="no built-in expert"):
         collect_demonstrations(team_env_factory, 10, progress=False)

@@ -59,9 +59,10 @@ def test_pairs_are_the_observation_before_the_action(team_env_factory):
     np.testing.assert_array_equal(venv.pairs.actions[:12], 2)
 
 
-def test_discriminator_separates_a_separable_case(team_env_factory):
+@pytest.mark.parametrize("loss", ["least_squares", "bce"])
+def test_discriminator_separates_a_separable_case(team_env_factory, loss):
     # expert always plays 0; the agents (uniform random) rarely do
-    venv = edrd_env(team_env_factory)
+    venv = edrd_env(team_env_factory, discriminator_kwargs=dict(loss=loss))
     callback = EDRDCallback(n_updates=40, batch_size=64, learning_rate=3e-3, seed=0)
     model = PPO("MlpPolicy", venv, n_steps=16, batch_size=192, n_epochs=1, learning_rate=0.0, seed=0)
     model.learn(16 * 12 * 4, callback=callback)
