@@ -171,7 +171,11 @@ def parse_overrides(items: Iterable[str]) -> Dict[str, Any]:
     A dotted key sets one entry of a block (``edrd``, ``bc``, ``policy_kwargs``, ``env_kwargs``).
     """
     out: Dict[str, Any] = {}
-    for key, value in parse_key_values(items).items():
+    try:
+        parsed = parse_key_values(items)
+    except ValueError as err:
+        raise HyperparameterError(str(err)) from None
+    for key, value in parsed.items():
         block, dot, sub = key.partition(".")
         if dot:
             if block not in ("edrd", "bc", "policy_kwargs", "env_kwargs") or not sub:

@@ -37,11 +37,10 @@ from edrd_sb3.checkpointing import (
     run_snapshot,
     save_snapshot,
 )
-from edrd_sb3.collect import collect_demonstrations
-from edrd_sb3.demos import Demonstrations, load_demonstrations, save_demonstrations
-from edrd_sb3.envs.registry import list_envs
+from edrd_sb3.collection import collect_demonstrations
+from edrd_sb3.demos import DemonstrationError, Demonstrations, load_demonstrations, save_demonstrations
+from edrd_sb3.envs.registry import get_env_spec, list_envs
 from edrd_sb3.evaluation import TeamEvalCallback, evaluate_team_policy
-from edrd_sb3.parsing import parse_key_values
 from edrd_sb3.runs import RunPaths, new_run
 from edrd_sb3.vec_env import make_vec_env
 from edrd_sb3.wrappers import REWARD_MODES, EDRDRewardWrapper
@@ -114,9 +113,10 @@ def resolve(args: argparse.Namespace, resume: Optional[ResumePoint]) -> Dict[str
     if args.env is None:
         raise hp.HyperparameterError(f"Pass --env (one of {', '.join(list_envs())}) or -i <run folder>.")
     args.algo = hp.canonical_algo(args.algo)
+    get_env_spec(args.env)  # an unknown name fails here, with the known names, before a run folder exists
     overrides = hp.parse_overrides(args.hyperparams)
     if args.env_kwargs:
-        overrides = hp.merge(overrides, {"env_kwargs": parse_key_values(args.env_kwargs)})
+        overrides = hp.merge(overrides, {"env_kwargs": hp.parse_overrides(args.env_kwargs)})
     for key, value in (("n_timesteps", args.n_timesteps), ("n_envs", args.n_envs), ("bc_epochs", args.bc_epochs)):
         if value is not None:
             overrides[key] = value
@@ -287,9 +287,10 @@ def main(argv: Optional[Sequence[str]] = None) -> Dict[str, Any]:
             discarded = stopper.discard_partial_rollout()
             if discarded:
                 print(f"Discarded the {discarded} timesteps of the unfinished rollout (never trained on).")
-        if stop.requested is not None and interrupted is None:
+        if stop.requested is not None and interrupted is None and model.num_timesteps < n_timesteps:
             interrupted = stop.requested
-        # Save while the handlers are still ours: a second signal must not kill a half-written save.
+        # Still inside `with stop`: a SIGTERM now only repeats the request, and the atomic writes never
+        # leave half a file even if a second Ctrl-C cuts the save short.
         wall = time.time() - start
         vec_normalize = venv if isinstance(venv, VecNormalize) else None
         model_path = paths.interrupted_model if interrupted else paths.final_model
@@ -344,5 +345,15 @@ def print_summary(summary: Dict[str, Any]) -> None:
     print("\n".join(lines))
 
 
+def cli() -> None:
+    """Entry point: configuration mistakes end with one ``error:`` line instead of a traceback."""
+    try:
+        main()
+    except (hp.HyperparameterError, DemonstrationError, FileNotFoundError, KeyError) as err:
+        message = err.args[0] if isinstance(err, KeyError) and err.args else err
+        print(f"python -m edrd_sb3.train: error: {message}", file=sys.stderr)
+        sys.exit(2)
+
+
 if __name__ == "__main__":
-    main()
+    cli()

@@ -130,3 +130,21 @@ def test_a2c_gail_smoke(tmp_path, tiny_demos):
     summary = run(tmp_path, tiny_demos, "--reward", "gail", algo="a2c", n=ROLLOUT)
     assert summary["reward"] == "gail" and summary["num_timesteps"] == ROLLOUT
     assert "discriminator_d_expert" in summary
+
+
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (["--env", "sprad"], "Did you mean 'spread'"),
+        (["--env", "spread", "-params", "n_stepz:3"], "Valid keys"),
+        (["--env", "spread", "-params", "gamma:__import__('os').system('touch pwned')"], "never evaluated"),
+    ],
+)
+def test_configuration_mistakes_end_with_one_error_line_and_no_run_folder(tmp_path, monkeypatch, capsys, extra, message):
+    monkeypatch.setattr(sys, "argv", ["train", "-f", str(tmp_path), *extra])
+    with pytest.raises(SystemExit) as exit_info:
+        train.cli()
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("python -m edrd_sb3.train: error:") and message in err
+    assert os.listdir(tmp_path) == []
