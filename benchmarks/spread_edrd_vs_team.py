@@ -10,6 +10,14 @@ Two parts, run one at a time (the machine has 2 shared cores):
     Trains each variant with ``python -m edrd_sb3.train`` (same seed, budget, demos) one after the
     other and prints a table of the final deterministic evaluation. A variant is
     ``name:arg1,arg2,...`` (extra train arguments, comma separated).
+
+Measured (seed 0, final model, 100 deterministic episodes from seed 10000, per-agent return on
+spread; scripted expert -14.5, random -53):
+
+- BC only, 1000 demos: 0 epochs -66.3, 50 -38.0, 200 -33.2, 500 -31.4.
+- 1M steps after BC 500: team -30.5, EDRD -30.5, EDRD + bonus 0.3 + 20 disc. updates -31.3,
+  lr 1e-4 / ent 0: team -31.9, EDRD with a sharp BCE discriminator (40 updates, lr 1e-3) -32.1.
+- 5M steps (the zoo default): EDRD -30.6, team -25.6.
 """
 
 import argparse

@@ -34,6 +34,8 @@ default:
     loss: least_squares
 
 spread:
+  # 5M steps, seed 0: 18.6 min wall on 2 cores shared with one other training job; final model,
+  # 100 deterministic episodes: EDRD -30.6 +- 9.2, --reward team -25.6 +- 7.8 (per-agent return).
   n_timesteps: 5000000
 
 communication:
