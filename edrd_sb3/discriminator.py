@@ -51,6 +51,9 @@ class Discriminator:
     :param learning_rate: Adam learning rate
     :param loss: ``"least_squares"`` (paper §4: expert -> 1, agent -> 0) or ``"bce"`` (eq. 15)
     :param max_grad_norm: gradient clipping
+    :param grad_penalty: weight of an R1 gradient penalty on expert inputs (0: off). With a few
+        dozen demonstrations an unregularised D separates perfectly, D -> 0 for every agent, and
+        the shares become ratios of tiny numbers; the penalty keeps D smooth and informative.
     :param device: torch device
     """
 
@@ -64,6 +67,7 @@ class Discriminator:
         learning_rate: float = 3e-4,
         loss: str = "least_squares",
         max_grad_norm: float = 1.0,
+        grad_penalty: float = 0.0,
         device: str = "cpu",
     ):
         if loss not in LOSSES:
@@ -74,6 +78,9 @@ class Discriminator:
         self.action_space = action_space
         self.loss = loss
         self.max_grad_norm = max_grad_norm
+        if grad_penalty < 0:
+            raise ValueError(f"grad_penalty must be >= 0, got {grad_penalty}.")
+        self.grad_penalty = float(grad_penalty)
         self.device = th.device(device)
         self.n_types = len(expert_obs_by_type)
         stats = [
@@ -131,13 +138,16 @@ class Discriminator:
         network = self.networks[type_id]
         network.train()
         agent_logits = self.logits(agent_obs, agent_actions, type_id)
-        expert_logits = self.logits(expert_obs, expert_actions, type_id)
+        expert_inputs = self.features(expert_obs, expert_actions, type_id).requires_grad_(self.grad_penalty > 0)
+        expert_logits = network(expert_inputs).squeeze(-1)
         if self.loss == "least_squares":
             d_agent, d_expert = th.sigmoid(agent_logits), th.sigmoid(expert_logits)
             loss = (d_expert - 1.0).pow(2).mean() + d_agent.pow(2).mean()
         else:
             bce = nn.functional.binary_cross_entropy_with_logits
             loss = bce(expert_logits, th.ones_like(expert_logits)) + bce(agent_logits, th.zeros_like(agent_logits))
+        penalty = self._gradient_penalty(expert_inputs, expert_logits) if self.grad_penalty > 0 else th.zeros(())
+        loss = loss + self.grad_penalty * penalty
         if not th.isfinite(loss):
             raise FloatingPointError(
                 "The discriminator loss became NaN/inf: lower the discriminator learning rate, or check the "
@@ -151,11 +161,18 @@ class Discriminator:
             d_agent, d_expert = th.sigmoid(agent_logits), th.sigmoid(expert_logits)
         return {
             "loss": float(loss.item()),
+            "grad_penalty": float(penalty.item()),
             "expert_accuracy": float((d_expert > 0.5).float().mean().item()),
             "agent_accuracy": float((d_agent < 0.5).float().mean().item()),
             "d_expert": float(d_expert.mean().item()),
             "d_agent": float(d_agent.mean().item()),
         }
+
+    @staticmethod
+    def _gradient_penalty(inputs: th.Tensor, logits: th.Tensor) -> th.Tensor:
+        """R1 penalty: mean squared norm of d logit / d input on expert pairs (keeps D from saturating)."""
+        (grad,) = th.autograd.grad(logits.sum(), inputs, create_graph=True)
+        return grad.pow(2).sum(dim=1).mean()
 
     def set_learning_rate(self, learning_rate: float) -> None:
         for group in self.optimizer.param_groups:

@@ -42,12 +42,13 @@ EDRD_DEFAULTS: Dict[str, Any] = {
     "learning_rate": 3e-4,
     "loss": "least_squares",
     "max_grad_norm": 1.0,
+    "grad_penalty": 0.0,
     "n_updates": 5,
     "batch_size": 256,
     "train_every": 1,
 }
 EDRD_WRAPPER_KEYS = ("sign_aware", "bonus_coef", "team_reward", "buffer_size")
-EDRD_DISCRIMINATOR_KEYS = ("net_arch", "learning_rate", "loss", "max_grad_norm")
+EDRD_DISCRIMINATOR_KEYS = ("net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty")
 EDRD_CALLBACK_KEYS = ("n_updates", "batch_size", "train_every")
 # The ``bc:`` block: behaviour-cloning warm start (see edrd_sb3.bc.behavior_clone).
 BC_DEFAULTS: Dict[str, Any] = {"batch_size": 256, "learning_rate": 1e-3, "val_fraction": 0.1}

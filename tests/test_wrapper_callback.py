@@ -75,6 +75,21 @@ def test_discriminator_separates_a_separable_case(team_env_factory, loss):
     assert (d[:, 0] > d[:, 1]).all() and (d[:, 0] > d[:, 2]).all()
 
 
+def test_gradient_penalty_keeps_the_discriminator_from_saturating(team_env_factory):
+    def d_agent_after_training(grad_penalty):
+        venv = edrd_env(team_env_factory, discriminator_kwargs=dict(grad_penalty=grad_penalty, learning_rate=3e-3))
+        callback = EDRDCallback(n_updates=60, batch_size=64, seed=0)
+        PPO("MlpPolicy", venv, n_steps=16, batch_size=192, n_epochs=1, learning_rate=0.0, seed=0).learn(
+            16 * 12 * 4, callback=callback
+        )
+        return callback.last_metrics
+
+    plain, penalised = d_agent_after_training(0.0), d_agent_after_training(10.0)
+    assert penalised["grad_penalty"] > 0 and plain["grad_penalty"] == 0
+    assert penalised["d_expert"] > penalised["d_agent"]  # still separates ...
+    assert penalised["d_agent"] > 2 * plain["d_agent"]  # ... without pushing D to 0 on the agents
+
+
 @pytest.mark.parametrize("algo", [PPO, A2C, RecurrentPPO])
 def test_learn_runs_with_every_algorithm_and_logs(team_env_factory, algo, tmp_path):
     venv = edrd_env(team_env_factory)
