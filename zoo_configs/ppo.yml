@@ -40,3 +40,34 @@ spread:
 
 communication:
   n_timesteps: 5000000
+
+# Formation grid world (paper 5.4). Rollout length n_steps = 1.5 x map size (paper Table 7), 8 env
+# copies (24 slots; the paper used 100), n_demos from paper Table 1. BC is off: 64-128 expert pairs
+# from one or two episodes clone to 100% training accuracy and did not raise the return.
+# Measured (seed 0, 2M steps, 50 deterministic eval episodes, success 0% for both):
+# formation-32-0.15 team 38.9 +- 12.1, EDRD 27.9 +- 10.8 (team return, R0).
+formation-32-0.05: &formation32
+  n_envs: 8
+  n_timesteps: 2000000
+  n_steps: 48
+  batch_size: 384
+  n_demos: 64
+  bc_epochs: 0
+
+formation-32-0.15: *formation32
+
+formation-64-0.15:
+  n_envs: 8
+  n_timesteps: 5000000
+  n_steps: 96
+  batch_size: 768
+  n_demos: 128
+  bc_epochs: 0
+
+formation-128-0.15:
+  n_envs: 8
+  n_timesteps: 10000000
+  n_steps: 192
+  batch_size: 1536
+  n_demos: 256
+  bc_epochs: 0
