@@ -5,7 +5,7 @@ One network per agent type (homogeneous agents share one, paper §4). Inputs are
 or normalised (Box) action.
 """
 
-from typing import Dict, List, Sequence
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 import torch as th
@@ -91,6 +91,7 @@ class Discriminator:
         in_dim = self.mean.shape[1]
         self.networks = nn.ModuleList([self._make_network(in_dim, net_arch) for _ in range(self.n_types)]).to(self.device)
         self.optimizer = th.optim.Adam(self.networks.parameters(), lr=learning_rate)
+        self._numpy_weights: Optional[List[List[Tuple[np.ndarray, np.ndarray]]]] = None
 
     @staticmethod
     def _make_network(in_dim: int, net_arch: Sequence[int]) -> nn.Module:
@@ -114,17 +115,42 @@ class Discriminator:
         return self.networks[type_id](self.features(obs, actions, type_id)).squeeze(-1)
 
     def predict_proba(self, obs: np.ndarray, actions: np.ndarray, type_ids: np.ndarray) -> np.ndarray:
-        """D for every row, routing each row to the network of its agent type. Shape ``(batch,)``."""
-        with th.inference_mode():
-            if self.n_types == 1:
-                return th.sigmoid(self.logits(obs, actions, 0)).cpu().numpy().astype(np.float64)
-            type_ids = np.asarray(type_ids)
-            out = np.empty(len(obs), dtype=np.float64)
-            for type_id in range(self.n_types):
-                rows = np.flatnonzero(type_ids == type_id)
-                if len(rows):
-                    out[rows] = th.sigmoid(self.logits(obs[rows], actions[rows], type_id)).cpu().numpy()
-            return out
+        """
+        D for every row, routing each row to the network of its agent type. Shape ``(batch,)``.
+
+        Runs on a numpy copy of the weights (refreshed after every training step or load): for a
+        few dozen rows per env step this is several times faster than torch's per-op overhead.
+        """
+        if self._numpy_weights is None:
+            self.refresh()
+        raw = self._raw_features(obs, actions)
+        if self.n_types == 1:
+            return self._numpy_forward(raw, 0)
+        type_ids = np.asarray(type_ids)
+        out = np.empty(len(obs), dtype=np.float64)
+        for type_id in range(self.n_types):
+            rows = np.flatnonzero(type_ids == type_id)
+            if len(rows):
+                out[rows] = self._numpy_forward(raw[rows], type_id)
+        return out
+
+    def refresh(self) -> None:
+        """Re-read the weights used by :meth:`predict_proba` (call after editing ``networks`` directly)."""
+        self._numpy_weights = [
+            [(layer.weight.detach().cpu().numpy().T, layer.bias.detach().cpu().numpy()) for layer in net if isinstance(layer, nn.Linear)]
+            for net in self.networks
+        ]
+        self._numpy_mean = self.mean.cpu().numpy()
+        self._numpy_std = self.std.cpu().numpy()
+
+    def _numpy_forward(self, raw: np.ndarray, type_id: int) -> np.ndarray:
+        x = (raw - self._numpy_mean[type_id]) / self._numpy_std[type_id]
+        layers = self._numpy_weights[type_id]
+        for weight, bias in layers[:-1]:
+            x = np.tanh(x @ weight + bias)
+        weight, bias = layers[-1]
+        logits = (x @ weight + bias)[:, 0].astype(np.float64)
+        return 0.5 * (1.0 + np.tanh(0.5 * logits))  # sigmoid without overflow warnings
 
     def train_step(
         self,
@@ -157,6 +183,7 @@ class Discriminator:
         loss.backward()
         nn.utils.clip_grad_norm_(network.parameters(), self.max_grad_norm)
         self.optimizer.step()
+        self._numpy_weights = None
         with th.no_grad():
             d_agent, d_expert = th.sigmoid(agent_logits), th.sigmoid(expert_logits)
         return {
@@ -198,6 +225,7 @@ class Discriminator:
         self.optimizer.load_state_dict(state["optimizer"])
         self.mean = state["mean"].to(self.device)
         self.std = state["std"].to(self.device)
+        self._numpy_weights = None
 
     def save(self, path: str) -> None:
         """Save networks, optimiser and normalisation atomically (write, then rename)."""

@@ -162,11 +162,29 @@ def test_nan_observations_raise_a_clear_error(team_env_factory):
         step_all(venv)
 
 
+def test_fast_scoring_matches_the_torch_networks_after_training(tmp_path):
+    from edrd_sb3 import collect_demonstrations
+
+    venv, _ = make_vec_env("communication", n_envs=3, seed=0)
+    venv = EDRDRewardWrapper(venv, collect_demonstrations("communication", 60, progress=False))
+    PPO("MlpPolicy", venv, n_steps=8, batch_size=48, seed=0).learn(96, callback=EDRDCallback(n_updates=3, batch_size=16))
+    obs = venv.reset()
+    actions = np.arange(venv.num_envs) % 5
+    disc = venv.discriminator
+    expected = np.empty(venv.num_envs)
+    with th.no_grad():
+        for type_id in (0, 1):
+            rows = venv.slot_type_ids == type_id
+            expected[rows] = th.sigmoid(disc.logits(obs[rows], actions[rows], type_id)).numpy()
+    np.testing.assert_allclose(disc.predict_proba(obs, actions, venv.slot_type_ids), expected, rtol=1e-5, atol=1e-6)
+
+
 def test_diverged_discriminator_raises(team_env_factory):
     venv = edrd_env(team_env_factory)
     venv.reset()
     with th.no_grad():
         next(venv.discriminator.networks.parameters()).fill_(float("nan"))
+    venv.discriminator.refresh()
     with pytest.raises(FloatingPointError, match="discriminator produced NaN"):
         step_all(venv)
 
