@@ -32,10 +32,15 @@ default:
     net_arch: [64, 64]
     learning_rate: 3.0e-4
     loss: least_squares
+    # R1 gradient penalty on expert inputs. Without it D saturates (formation: D_agent ~1e-5) and the
+    # shares turn into ratios of tiny numbers. Seed 0, same budget, 2 of 2 settings improved:
+    # spread 5M (defaults above) EDRD -30.6 -> -25.2 (team -25.6); formation-32-0.15 2M 27.9 -> 41.6
+    # (team 38.9). On spread it leaves D ~0.5 for expert and agent alike, i.e. near-uniform shares.
+    grad_penalty: 10.0
 
 spread:
-  # 5M steps, seed 0: 18.6 min wall on 2 cores shared with one other training job; final model,
-  # 100 deterministic episodes: EDRD -30.6 +- 9.2, --reward team -25.6 +- 7.8 (per-agent return).
+  # 5M steps, seed 0, 100 deterministic eval episodes, per-agent return: --reward team -25.6 +- 7.8
+  # (16.9 min); EDRD with grad_penalty 10 -25.2 +- 7.3 (16.7 min); EDRD without it -30.6 +- 9.2 (18.6 min).
   n_timesteps: 5000000
 
 communication:
@@ -44,8 +49,10 @@ communication:
 # Formation grid world (paper 5.4). Rollout length n_steps = 1.5 x map size (paper Table 7), 8 env
 # copies (24 slots; the paper used 100), n_demos from paper Table 1. BC is off: 64-128 expert pairs
 # from one or two episodes clone to 100% training accuracy and did not raise the return.
-# Measured (seed 0, 2M steps, 50 deterministic eval episodes, success 0% for both):
-# formation-32-0.15 team 38.9 +- 12.1, EDRD 27.9 +- 10.8 (team return, R0).
+# Measured with grad_penalty 0 (2M steps, --bc-epochs 0, team return R0 of 50 deterministic episodes):
+# formation-32-0.15 seed 0: team 38.9 +- 12.1, EDRD 27.9 +- 10.8 (grad_penalty 10: 41.6), success 0% for all;
+# formation-64-0.15 seed 0: team 56.3 (success 0%), EDRD 103.1 (success 48%, formation loss 0.87 vs 8.9);
+# seed 1: team 45.2, EDRD 45.7 (success 0% both).
 formation-32-0.05: &formation32
   n_envs: 8
   n_timesteps: 2000000
