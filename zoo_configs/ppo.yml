@@ -52,7 +52,8 @@ communication:
 # Measured with grad_penalty 0 (2M steps, --bc-epochs 0, team return R0 of 50 deterministic episodes):
 # formation-32-0.15 seed 0: team 38.9 +- 12.1, EDRD 27.9 +- 10.8 (grad_penalty 10: 41.6), success 0% for all;
 # formation-64-0.15 seed 0: team 56.3 (success 0%), EDRD 103.1 (success 48%, formation loss 0.87 vs 8.9);
-# seed 1: team 45.2, EDRD 45.7 (success 0% both).
+# seed 1: team 45.2, EDRD 45.7 (success 0% both). With the grad_penalty 10 default, 64-0.15 seed 0 gave
+# EDRD 50.2 (success 0%): the penalty helped at 32 and hurt at 64 on one seed each; more seeds needed.
 formation-32-0.05: &formation32
   n_envs: 8
   n_timesteps: 2000000
