@@ -6,7 +6,7 @@ SuperSuit flattens ``n_copies`` PettingZoo envs of ``n_agents`` agents into one 
 """
 
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -51,11 +51,6 @@ class TeamLayout:
                 "with edrd_sb3.make_vec_env."
             )
 
-    @classmethod
-    def homogeneous(cls, n_agents: int, num_envs: int, agent_type: str = "agent") -> "TeamLayout":
-        """Layout for ``n_agents`` interchangeable agents named ``agent_0 .. agent_{n-1}``."""
-        return cls(tuple(f"{agent_type}_{i}" for i in range(n_agents)), num_envs, (agent_type,) * n_agents)
-
     @property
     def n_agents(self) -> int:
         return len(self.agent_names)
@@ -85,24 +80,9 @@ class TeamLayout:
         """Team (env copy) index of every slot."""
         return np.repeat(np.arange(self.n_teams), self.n_agents)
 
-    @property
-    def slot_agent(self) -> np.ndarray:
-        """Agent index (within its team) of every slot."""
-        return np.tile(np.arange(self.n_agents), self.n_teams)
-
-    def team_first_slots(self) -> np.ndarray:
-        """Slot of the first agent of every team."""
-        return np.arange(0, self.num_envs, self.n_agents)
-
     def to_teams(self, per_slot: np.ndarray) -> np.ndarray:
         """Reshape ``(num_envs, ...)`` into ``(n_teams, n_agents, ...)``."""
         return per_slot.reshape(self.n_teams, self.n_agents, *per_slot.shape[1:])
-
-    def to_dict(self) -> Dict[str, object]:
-        return {"agent_names": list(self.agent_names), "agent_types": list(self.agent_types), "num_envs": self.num_envs}
-
-    def with_num_envs(self, num_envs: int) -> "TeamLayout":
-        return TeamLayout(self.agent_names, num_envs, self.agent_types)
 
 
 def make_layout(
