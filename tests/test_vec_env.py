@@ -88,6 +88,9 @@ def test_get_attr_and_env_method_reach_each_copy():
     venv, _ = make_vec_env("spread", n_envs=2, seed=0)
     assert venv.get_attr("max_cycles") == [25] * 6
     assert venv.get_attr("render_mode") == [None] * 6
+    venv.set_attr("max_cycles", 7, indices=[3])  # slot 3 is the first agent of copy 1
+    assert venv.get_attr("max_cycles") == [25, 25, 25, 7, 7, 7]
+    assert venv.env_method("state", indices=[0])[0].shape == venv.env_method("state", indices=[5])[0].shape
 
 
 def test_unknown_env_name_suggests_the_closest():

@@ -199,3 +199,19 @@ def test_user_built_supersuit_env_with_n_agents(team_env_factory):
     np.testing.assert_allclose(rewards.reshape(2, 3).sum(axis=1), [-2.0, -2.0], atol=1e-5)
     with pytest.raises(ValueError, match="not a multiple of n_agents=4"):
         EDRDRewardWrapper(vec, make_demos(n_agents=4), n_agents=4)
+
+
+def test_agents_flagged_inactive_get_nothing_and_the_team_still_sums_to_r(team_env_factory):
+    venv = edrd_env(team_env_factory)
+    venv.reset()
+    base_step_wait = venv.venv.step_wait
+
+    def step_wait_with_a_dead_agent():
+        obs, rewards, dones, infos = base_step_wait()
+        infos[1]["active"] = False  # agent 1 of team 0
+        return obs, rewards, dones, infos
+
+    venv.venv.step_wait = step_wait_with_a_dead_agent
+    _, rewards, _, infos = step_all(venv)
+    assert rewards[1] == 0.0 and infos[1]["reward_share"] == 0.0
+    np.testing.assert_allclose(rewards.reshape(4, 3).sum(axis=1), [-2.0, -1.0, 0.0, 1.0], atol=1e-5)
