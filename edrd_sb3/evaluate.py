@@ -85,9 +85,12 @@ def load_run_model(path: str, algo: str, device: str = "auto") -> BaseAlgorithm:
 
 
 def run_vecnormalize(paths: RunPaths, model_path: str) -> Optional[str]:
-    """The ``VecNormalize`` statistics saved with ``model_path``: a checkpoint's own, else ``vecnormalize.pkl``."""
+    """The ``VecNormalize`` statistics saved with ``model_path`` (a checkpoint's or the best model's own), else
+    the run's final ``vecnormalize.pkl``."""
     match = re.fullmatch(r"rl_model_(\d+)_steps\.zip", os.path.basename(model_path))
     candidates = [paths.checkpoint_vecnormalize(int(match.group(1)))] if match else []
+    if os.path.abspath(model_path) == os.path.abspath(paths.best_model):
+        candidates.append(paths.best_vecnormalize)
     candidates.append(paths.vecnormalize)
     return next((path for path in candidates if os.path.isfile(path)), None)
 

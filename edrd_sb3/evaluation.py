@@ -315,6 +315,10 @@ class TeamEvalCallback(BaseCallback):
             if self.best_paths is not None:
                 with atomic_path(self.best_paths.best_model, suffix=".zip") as tmp:
                     self.model.save(tmp)
+                vecnormalize = self.model.get_vec_normalize_env()
+                if vecnormalize is not None:
+                    with atomic_path(self.best_paths.best_vecnormalize, suffix=".pkl") as tmp:
+                        vecnormalize.save(tmp)
                 if self.verbose >= 1:
                     print(f"New best mean team return; saved {self.best_paths.best_model}")
         self.logger.record("time/total_timesteps", self.num_timesteps, exclude="tensorboard")

@@ -22,6 +22,11 @@ class RunPaths:
     def best_model(self) -> str:
         return os.path.join(self.root, "best_model.zip")
 
+    @property
+    def best_vecnormalize(self) -> str:
+        """The VecNormalize statistics at the time :meth:`best_model` was saved."""
+        return os.path.join(self.root, "best_model_vecnormalize.pkl")
+
     def checkpoint(self, timesteps: int) -> str:
         return os.path.join(self.root, f"rl_model_{timesteps}_steps.zip")
 

@@ -2,6 +2,7 @@
 
 import io
 import json
+import os
 
 import numpy as np
 import pytest
@@ -11,7 +12,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3 import EDRDRewardWrapper, collect_demonstrations, make_vec_env
 from edrd_sb3 import evaluate, plot
-from edrd_sb3.runs import find_run, new_run
+from edrd_sb3.runs import RunPaths, find_run, new_run
 
 ENV_KWARGS = {"max_cycles": 5}
 
@@ -54,6 +55,16 @@ def test_evaluate_prints_the_table(log_folder, tmp_path):
 
     with Image.open(gif) as image:
         assert image.format == "GIF" and image.n_frames >= 2
+
+
+def test_best_model_is_evaluated_with_its_own_statistics(tmp_path):
+    paths = RunPaths(str(tmp_path), "spread")
+    for path in (paths.best_model, paths.vecnormalize, paths.best_vecnormalize):
+        open(path, "w").close()
+    assert evaluate.run_vecnormalize(paths, paths.best_model) == paths.best_vecnormalize
+    assert evaluate.run_vecnormalize(paths, paths.final_model) == paths.vecnormalize
+    os.remove(paths.best_vecnormalize)  # runs saved before best models kept their own statistics
+    assert evaluate.run_vecnormalize(paths, paths.best_model) == paths.vecnormalize
 
 
 def test_evaluate_says_which_models_exist(log_folder):

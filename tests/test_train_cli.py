@@ -41,8 +41,8 @@ def test_smoke_run_writes_every_file(tmp_path, tiny_demos):
     )
     paths = RunPaths(summary["run_folder"], "spread")
     assert summary["run_folder"] == os.path.join(str(tmp_path), "ppo", "spread_1")
-    for name in ("final_model", "best_model", "discriminator", "vecnormalize", "demonstrations", "config", "args",
-                 "command", "monitor", "evaluations"):
+    for name in ("final_model", "best_model", "best_vecnormalize", "discriminator", "vecnormalize", "demonstrations",
+                 "config", "args", "command", "monitor", "evaluations"):
         assert os.path.isfile(getattr(paths, name)), name
     assert [saved_timesteps(p) for p in paths.checkpoints()] == [2 * ROLLOUT, 4 * ROLLOUT]
     assert os.path.isfile(paths.checkpoint_discriminator(2 * ROLLOUT))
