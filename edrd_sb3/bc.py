@@ -5,16 +5,18 @@ one shared policy. The policy is trained through ``model.policy`` by maximising 
 of the expert action; the value function is left alone. When the model trains behind a
 ``VecNormalize``, the same normalisation is applied here: the running observation statistics are
 first seeded with the demonstrations' observations (so BC and the first RL rollouts see the same
-inputs), then frozen for the duration of the cloning.
+inputs), then frozen for the duration of the cloning. :class:`CriticWarmupCallback` then lets RL
+train only the value function for a while, so the first advantages are not noise.
 """
 
 from dataclasses import dataclass
-from typing import Dict, Optional
+from typing import Dict, List, Optional
 
 import numpy as np
 import torch as th
 from gymnasium import spaces
 from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.demos import Demonstrations
@@ -184,3 +186,62 @@ def behavior_clone(
         val_error=None if discrete else score,
         val_accuracy_before=before,
     )
+
+
+def critic_modules(policy: th.nn.Module) -> List[th.nn.Module]:
+    """The value-function parts of an SB3 actor-critic policy (PPO, A2C, RecurrentPPO)."""
+    names = ("value_net", "lstm_critic", "critic", "vf_features_extractor")
+    modules = [getattr(policy, name) for name in names if isinstance(getattr(policy, name, None), th.nn.Module)]
+    value_mlp = getattr(getattr(policy, "mlp_extractor", None), "value_net", None)
+    if isinstance(value_mlp, th.nn.Module):
+        modules.append(value_mlp)
+    if not modules:
+        raise TypeError(f"{type(policy).__name__} has no value network to warm up (an actor-critic policy is needed).")
+    return modules
+
+
+class CriticWarmupCallback(BaseCallback):
+    """
+    Train only the value function for the first ``warmup_steps`` timesteps, then everything.
+
+    After behaviour cloning the policy is good but the value function is untrained, so the first
+    advantages are mostly noise and PPO's first updates move the cloned policy at random. During
+    the warm-up every policy parameter that is not part of the critic has ``requires_grad=False``
+    (Adam skips it); the rollout that reaches ``warmup_steps`` already trains the whole model.
+
+    :param warmup_steps: timesteps (as SB3 counts them) of value-only training; 0 disables it
+    :param verbose: 1 to print when the policy is released
+    """
+
+    def __init__(self, warmup_steps: int, verbose: int = 0):
+        super().__init__(verbose)
+        if warmup_steps < 0:
+            raise ValueError(f"warmup_steps must be >= 0, got {warmup_steps}.")
+        self.warmup_steps = warmup_steps
+        self._frozen: List[th.nn.Parameter] = []
+
+    def _on_training_start(self) -> None:
+        if self.num_timesteps >= self.warmup_steps:
+            return
+        critic = {id(p) for module in critic_modules(self.model.policy) for p in module.parameters()}
+        self._frozen = [p for p in self.model.policy.parameters() if p.requires_grad and id(p) not in critic]
+        for param in self._frozen:
+            param.requires_grad_(False)
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_rollout_end(self) -> None:
+        if self._frozen and self.num_timesteps > self.warmup_steps:
+            self.release()
+
+    def _on_training_end(self) -> None:
+        self.release()
+
+    def release(self) -> None:
+        """Make the policy trainable again (also when training stops during the warm-up)."""
+        for param in self._frozen:
+            param.requires_grad_(True)
+        if self._frozen and self.verbose >= 1:
+            print(f"Value warm-up done at {self.num_timesteps} timesteps; training the policy too.")
+        self._frozen = []

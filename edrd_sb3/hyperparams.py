@@ -29,7 +29,9 @@ ALGO_ALIASES = {"ppo_lstm": "recurrent_ppo"}
 ALGO_NAMES = ("ppo", "recurrent_ppo", "a2c")
 
 # Keys of a zoo entry that are not constructor arguments of the algorithm.
-ZOO_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "n_demos", "bc_epochs", "bc", "edrd")
+ZOO_KEYS = (
+    "n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "n_demos", "bc_epochs", "vf_warmup_steps", "bc", "edrd",
+)
 # The ``edrd:`` block: reward mode and decomposition (EDRDRewardWrapper), discriminator network
 # (Discriminator), and its training schedule (EDRDCallback).
 EDRD_DEFAULTS: Dict[str, Any] = {
@@ -238,7 +240,7 @@ def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
     mode = hyperparams.get("edrd", {}).get("mode", "edrd")
     if mode not in REWARD_MODES:
         raise HyperparameterError(f"Unknown reward mode {mode!r}; choose one of {REWARD_MODES}.")
-    for key in ("n_envs", "n_timesteps", "n_demos", "bc_epochs"):
+    for key in ("n_envs", "n_timesteps", "n_demos", "bc_epochs", "vf_warmup_steps"):
         value = hyperparams.get(key)
         if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0):
             hint = " (YAML reads 1e6 as a string: write 1.0e+6 or 1000000)" if isinstance(value, str) else ""

@@ -26,7 +26,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 from edrd_sb3 import hyperparams as hp
 from edrd_sb3.atomic import atomic_write_text
-from edrd_sb3.bc import BCResult, behavior_clone
+from edrd_sb3.bc import BCResult, CriticWarmupCallback, behavior_clone
 from edrd_sb3.callbacks import EDRDCallback
 from edrd_sb3.checkpointing import (
     ResumePoint,
@@ -262,6 +262,7 @@ def main(argv: Optional[Sequence[str]] = None) -> Dict[str, Any]:
     callbacks = CallbackList(
         [
             edrd_callback,
+            CriticWarmupCallback(int(hyperparams.get("vf_warmup_steps") or 0), verbose=args.verbose),
             SnapshotCallback(args.save_freq, paths, wrapper.discriminator, verbose=args.verbose),
             eval_callback,
             stopper,
