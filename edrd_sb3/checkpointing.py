@@ -142,7 +142,11 @@ def resume_point(path: str) -> ResumePoint:
     else:
         snapshot = Snapshot(model_path, run.discriminator, _existing(run.vecnormalize))
         if os.path.abspath(model_path) == os.path.abspath(run.best_model):
-            note = "best_model.zip has no discriminator/VecNormalize of its own: using the run's latest ones."
+            best_vecnormalize = _existing(run.best_vecnormalize)
+            snapshot = Snapshot(model_path, run.discriminator, best_vecnormalize or snapshot.vecnormalize)
+            note = "best_model.zip has no discriminator of its own: using the run's latest one."
+            if best_vecnormalize is None:
+                note = "best_model.zip has no discriminator/VecNormalize of its own: using the run's latest ones."
     if not os.path.isfile(snapshot.discriminator):
         raise FileNotFoundError(
             f"{model_path!r} has no matching discriminator ({snapshot.discriminator}); continue from a run folder instead."

@@ -345,6 +345,28 @@ class TeamEvalCallback(BaseCallback):
         with atomic_path(self.log_paths.evaluations, suffix=".npz") as tmp:
             np.savez(tmp, **arrays)
 
+    def carry_history(self, evaluations_path: str, up_to_timesteps: int) -> int:
+        """
+        Start from the evaluations of the run being continued (those at or before
+        ``up_to_timesteps``), so the new run's ``evaluations.npz`` holds the whole learning curve.
+        The best model is still chosen among this run's own evaluations. Returns the rows carried.
+        """
+        with np.load(evaluations_path, allow_pickle=False) as data:
+            arrays = {key: data[key] for key in data.files}
+        keep = np.asarray(arrays["timesteps"]) <= up_to_timesteps
+        if arrays["results"].shape[1:] != (self.n_eval_episodes,):
+            if self.verbose >= 1:
+                print(f"Not carrying {evaluations_path}: it has {arrays['results'].shape[1]} episodes per evaluation, "
+                      f"this run {self.n_eval_episodes}.")
+            return 0
+        self.evaluations_timesteps = [int(t) for t in arrays["timesteps"][keep]]
+        self.evaluations_results = list(arrays["results"][keep])
+        self.evaluations_length = list(arrays["ep_lengths"][keep])
+        self.evaluations_metrics = {
+            key[len("metric_"):]: list(values[keep]) for key, values in arrays.items() if key.startswith("metric_")
+        }
+        return int(keep.sum())
+
     def _on_training_end(self) -> None:
         if self._recorder is not None and not isinstance(self.eval_env, ParallelEnv):
             self._recorder.close()

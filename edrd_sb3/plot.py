@@ -98,6 +98,18 @@ def load_curve(paths: RunPaths, run_id: int, algo: str, env: str, window: int = 
     )
 
 
+def superseded_runs(runs: Dict[int, RunPaths]) -> Dict[int, int]:
+    """``{run id: id of the run that continued it}`` among ``runs`` (``continues_run`` in ``args.yml``):
+    a continued run's ``evaluations.npz`` starts with its predecessor's, so plotting both counts it twice."""
+    by_root = {os.path.abspath(paths.root): run_id for run_id, paths in runs.items()}
+    continued: Dict[int, int] = {}
+    for run_id, paths in runs.items():
+        parent = load_run_yaml(paths.args).get("continues_run")
+        if parent is not None and os.path.abspath(parent) in by_root:
+            continued[by_root[os.path.abspath(parent)]] = run_id
+    return continued
+
+
 def group_label(curve: Curve, group_by: str, several_algos: bool) -> str:
     """The legend entry a run belongs to."""
     run = f"{curve.algo} run {curve.run_id}" if several_algos else f"run {curve.run_id}"
@@ -188,8 +200,12 @@ def main(argv: Optional[Sequence[str]] = None) -> str:
         ids = args.exp_ids if args.exp_ids else run_ids(args.log_folder, algo, args.env)
         if not ids:
             find_run(args.log_folder, algo, args.env)  # raises with the command that creates a run
-        for run_id in ids:
-            paths = find_run(args.log_folder, algo, args.env, run_id)
+        runs = {run_id: find_run(args.log_folder, algo, args.env, run_id) for run_id in ids}
+        continued = superseded_runs(runs)
+        for run_id, paths in runs.items():
+            if run_id in continued:
+                print(f"{algo} run {run_id} was continued by run {continued[run_id]} (-i), whose curve includes it.")
+                continue
             curves.append(load_curve(paths, run_id, algo, args.env, window=args.window))
     groups: Dict[str, List[Curve]] = {}
     for curve in curves:

@@ -125,12 +125,17 @@ def resolve(args: argparse.Namespace, resume: Optional[ResumePoint]) -> Dict[str
     return hp.load_hyperparams(args.algo, args.env, args.conf_file, overrides, base=base)
 
 
-def write_run_files(paths: RunPaths, args: argparse.Namespace, hyperparams: Dict[str, Any], argv: Sequence[str]) -> None:
-    """``command.txt``, ``args.yml`` and ``config.yml``, atomically."""
+def write_run_files(
+    paths: RunPaths, args: argparse.Namespace, hyperparams: Dict[str, Any], argv: Sequence[str],
+    continues: Optional[RunPaths] = None,
+) -> None:
+    """``command.txt``, ``args.yml`` and ``config.yml``, atomically. A continued run records the run
+    folder it continues (``continues_run``), so ``plot`` can show the two as one curve."""
     command = " ".join(shlex.quote(a) for a in [sys.executable, "-m", "edrd_sb3.train", *argv])
     atomic_write_text(paths.command, command + "\n")
     saved_args = {k: v for k, v in vars(args).items()}
     saved_args["env_kwargs_items"] = list(args.env_kwargs)
+    saved_args["continues_run"] = None if continues is None else os.path.abspath(continues.root)
     atomic_write_text(paths.args, hp.dump_yaml(saved_args))
     atomic_write_text(paths.config, hp.dump_yaml(hyperparams))
 
@@ -212,7 +217,7 @@ def main(argv: Optional[Sequence[str]] = None) -> Dict[str, Any]:
     n_timesteps = int(hyperparams["n_timesteps"])
     paths = new_run(args.log_folder, args.algo, args.env)
     print(f"Run folder: {paths.root}")
-    write_run_files(paths, args, hyperparams, argv)
+    write_run_files(paths, args, hyperparams, argv, continues=None if resume is None else resume.run)
     if resume is not None:
         print(f"Continuing {resume.snapshot.model} at {resume.num_timesteps} of {n_timesteps} timesteps.")
         if resume.note:
@@ -257,6 +262,8 @@ def main(argv: Optional[Sequence[str]] = None) -> Dict[str, Any]:
         seed=0,
         verbose=args.verbose,
     )
+    if resume is not None and os.path.isfile(resume.run.evaluations):
+        eval_callback.carry_history(resume.run.evaluations, resume.num_timesteps)
     stop = StopRequest()
     stopper = StopOnRequestCallback(stop)
     callbacks = CallbackList(

@@ -100,6 +100,22 @@ def test_interrupt_then_resume_reaches_the_same_budget_with_the_saved_discrimina
     assert resumed_config == yaml.safe_load(open(paths.config))  # hyperparameters carried over
 
 
+def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(tmp_path, tiny_demos, monkeypatch):
+    evals = ["--eval-freq", str(ROLLOUT), "--eval-episodes", "1"]
+    with monkeypatch.context() as patch:
+        patch.setattr(train, "StopOnRequestCallback", _RaiseAt)
+        first = run(tmp_path, tiny_demos, *evals)
+    second = train.main(["-i", first["run_folder"], "-f", str(tmp_path), "--verbose", "0", "--final-eval-episodes", "0", *evals])
+    timesteps = np.load(RunPaths(second["run_folder"], "spread").evaluations)["timesteps"]
+    assert timesteps.tolist() == [ROLLOUT, 2 * ROLLOUT, 3 * ROLLOUT, 4 * ROLLOUT]
+    from edrd_sb3 import plot
+    from edrd_sb3.runs import find_run
+
+    runs = {i: find_run(str(tmp_path), "ppo", "spread", i) for i in (1, 2)}
+    assert plot.superseded_runs(runs) == {1: 2}
+    assert plot.superseded_runs({1: runs[1]}) == {}  # alone, the first run is still plotted
+
+
 def test_sigterm_saves_and_exits_cleanly(tmp_path, tiny_demos):
     cmd = [sys.executable, "-m", "edrd_sb3.train", "--algo", "a2c", "--env", "spread", "-n", "10000000", "-f", str(tmp_path),
            "--demos", tiny_demos, "--verbose", "0", "--eval-freq", "0", "-params", "n_envs:2", "n_steps:5"]
