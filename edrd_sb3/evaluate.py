@@ -18,7 +18,9 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from edrd_sb3 import hyperparams as hp
 from edrd_sb3.atomic import atomic_path
 from edrd_sb3.envs.registry import make_parallel_env
-from edrd_sb3.evaluation import EP_LENGTH, TEAM_RETURN, evaluate_team_policy, nan_mean, nan_std, record_team_episode
+from edrd_sb3.evaluation import (
+    EP_LENGTH, TEAM_RETURN, TEST_SEED_OFFSET, evaluate_team_policy, nan_mean, nan_std, record_team_episode,
+)
 from edrd_sb3.parsing import parse_key_values
 from edrd_sb3.runs import RunPaths, find_run
 
@@ -158,7 +160,9 @@ def make_parser() -> argparse.ArgumentParser:
     parser.add_argument("--load-checkpoint", type=int, default=None, metavar="N", help="load rl_model_N_steps.zip")
     parser.add_argument("--load-last-checkpoint", action="store_true", help="load the newest checkpoint")
     parser.add_argument("-n", "--n-episodes", type=int, default=10, help="number of team episodes")
-    parser.add_argument("--seed", type=int, default=0, help="episode k is reset with seed + k")
+    parser.add_argument("--seed", type=int, default=None,
+                        help="episode k is reset with seed + k (default: the run's --seed + 10000, the episodes of "
+                             "train's final evaluation, never those of the demonstrations)")
     parser.add_argument("--stochastic", action="store_true", help="sample actions instead of the most likely one")
     parser.add_argument("--gif", default=None, metavar="OUT.gif", help="also record one episode to this GIF")
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY:VALUE",
@@ -181,6 +185,8 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
     vecnormalize = run_vecnormalize(paths, model_path)
     model = load_run_model(model_path, args.algo, device=args.device)
     deterministic = not args.stochastic
+    if args.seed is None:
+        args.seed = int(load_run_yaml(paths.args).get("seed") or 0) + TEST_SEED_OFFSET
     results = evaluate_team_policy(
         model, args.env, n_episodes=args.n_episodes, env_kwargs=env_kwargs, seed=args.seed,
         deterministic=deterministic, vecnormalize=vecnormalize,

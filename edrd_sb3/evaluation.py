@@ -25,6 +25,13 @@ from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
 from edrd_sb3.experts.sb3_policy import SB3PolicyExpert
 from edrd_sb3.runs import RunPaths
 
+# Episode seeds. A run with --seed s collects its demonstrations from episodes s, s + 1, ... and
+# its env copies start from the same seeds; evaluations use blocks far from those, so a cloned
+# policy is never scored on the episodes it was cloned from (seeds 0..9 scored -19 where
+# held-out episodes gave -31 for the same spread model).
+TEST_SEED_OFFSET = 10_000  # final evaluation of train, and evaluate's default
+EVAL_SEED_OFFSET = 20_000  # periodic evaluations that choose best_model.zip
+
 TEAM_RETURN = "team_return"
 EP_LENGTH = "ep_length"
 RESERVED_KEYS = (TEAM_RETURN, EP_LENGTH)

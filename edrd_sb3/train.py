@@ -40,7 +40,7 @@ from edrd_sb3.checkpointing import (
 from edrd_sb3.collection import collect_demonstrations
 from edrd_sb3.demos import DemonstrationError, Demonstrations, load_demonstrations, save_demonstrations
 from edrd_sb3.envs.registry import get_env_spec, list_envs
-from edrd_sb3.evaluation import TeamEvalCallback, evaluate_team_policy
+from edrd_sb3.evaluation import EVAL_SEED_OFFSET, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy
 from edrd_sb3.runs import RunPaths, new_run
 from edrd_sb3.vec_env import make_vec_env
 from edrd_sb3.wrappers import REWARD_MODES, EDRDRewardWrapper
@@ -259,7 +259,7 @@ def main(argv: Optional[Sequence[str]] = None) -> Dict[str, Any]:
         eval_freq=args.eval_freq,
         log_path=paths.root,
         best_model_save_path=paths.root,
-        seed=0,
+        seed=args.seed + EVAL_SEED_OFFSET,
         verbose=args.verbose,
     )
     if resume is not None and os.path.isfile(resume.run.evaluations):
@@ -333,7 +333,7 @@ def main(argv: Optional[Sequence[str]] = None) -> Dict[str, Any]:
             args.env,
             n_episodes=args.final_eval_episodes,
             env_kwargs=hyperparams.get("env_kwargs") or {},
-            seed=10_000,
+            seed=args.seed + TEST_SEED_OFFSET,
             vecnormalize=vec_normalize,
         )
         returns = results["team_return"]

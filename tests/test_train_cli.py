@@ -1,5 +1,6 @@
 """``python -m edrd_sb3.train`` end to end with tiny budgets: files, interruption, resumption, algos."""
 
+import io
 import os
 import signal
 import subprocess
@@ -54,6 +55,11 @@ def test_smoke_run_writes_every_file(tmp_path, tiny_demos):
     assert "edrd_sb3.train" in open(paths.command).read()
     assert len(np.load(paths.evaluations)["timesteps"]) == 2
     assert not [f for f in os.listdir(paths.root) if f.startswith(".tmp-")]  # atomic writes left nothing behind
+    # evaluate's default episodes are the final evaluation's (never the demonstrations' episodes 0, 1, ...)
+    from edrd_sb3 import evaluate
+
+    again = evaluate.main(["--algo", "ppo", "--env", "spread", "-f", str(tmp_path), "-n", "2"], out=io.StringIO())
+    assert again["team_return"].mean() == pytest.approx(summary["final_mean_team_return"])
     # -i picks the most advanced model of a folder; a checkpoint goes with its own discriminator.
     assert resume_point(paths.root).snapshot.model == paths.final_model
     point = resume_point(paths.checkpoints()[0])
