@@ -23,6 +23,10 @@ default:
   # 100 eval episodes): 0 epochs -66.3, 50 -38.0, 200 -33.2, 500 -31.4 (7 s); then 1M PPO steps
   # keep ~-30.5 (team and EDRD alike) where PPO from scratch plateaus near -36.
   bc_epochs: 500
+  # Timesteps of value-only training after BC (edrd_sb3.bc.CriticWarmupCallback). 100k changed the
+  # spread 2M result by less than the noise (seeds 0/1: team -27.9/-30.6 -> -28.0/-30.5, EDRD
+  # -28.5/-30.4 -> -27.8/-30.0), so it stays off.
+  vf_warmup_steps: 0
   edrd:
     mode: edrd
     sign_aware: true
@@ -36,6 +40,10 @@ default:
     # shares turn into ratios of tiny numbers. Seed 0, same budget, 2 of 2 settings improved:
     # spread 5M (defaults above) EDRD -30.6 -> -25.2 (team -25.6); formation-32-0.15 2M 27.9 -> 41.6
     # (team 38.9). On spread it leaves D ~0.5 for expert and agent alike, i.e. near-uniform shares.
+    # Spread 2M, seeds 0/1: team -27.9/-30.6; penalty 10 -28.5/-30.4, 1 -27.9/-29.6, 0.1 -29.5/-31.6
+    # (noise is ~1). After BC the discriminator cannot tell the policy from the expert on spread at
+    # all (benchmarks/discriminator_separation.py: AUC 0.50-0.53; 0.86 for random actions), so no
+    # setting here gives the shares information to work with.
     grad_penalty: 10.0
 
 spread:
