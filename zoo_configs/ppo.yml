@@ -19,10 +19,13 @@ default:
   normalize: {norm_obs: true, norm_reward: true}   # paper Table 4: feature and reward normalisation
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, ortho_init: true}   # paper: 2 fc layers of 64
   n_demos: 1000            # paper Table 1 (MPE)
-  # Behaviour-cloning warm start on the demonstrations (benchmarks/spread_edrd_vs_team.py bc, spread,
-  # 100 eval episodes): 0 epochs -66.3, 50 -38.0, 200 -33.2, 500 -31.4 (7 s); then 1M PPO steps
-  # keep ~-30.5 (team and EDRD alike) where PPO from scratch plateaus near -36.
-  bc_epochs: 500
+  # Behaviour-cloning warm start on the demonstrations: off, because EDRD does better without it.
+  # BC alone (benchmarks/spread_edrd_vs_team.py bc, spread): 0 epochs -66.3, 50 -38.0, 200 -33.2,
+  # 500 -31.4 (7 s). Spread 5M, seed 0: EDRD -22.8 without BC, -24.6 after 500 epochs; the team
+  # reward -48.4 without BC, -25.6 after it. After BC the discriminator cannot tell the policy from
+  # the expert (shares uniform, EDRD = team reward); from scratch its shares carry the expert's
+  # guidance. With --reward team, pass --bc-epochs 500.
+  bc_epochs: 0
   # Timesteps of value-only training after BC (edrd_sb3.bc.CriticWarmupCallback). 100k changed the
   # spread 2M result by less than the noise (seeds 0/1: team -27.9/-30.6 -> -28.0/-30.5, EDRD
   # -28.5/-30.4 -> -27.8/-30.0), so it stays off.
@@ -47,11 +50,15 @@ default:
     grad_penalty: 10.0
 
 spread:
-  # 5M steps, seed 0, 100 deterministic eval episodes, per-agent return: --reward team -25.6 +- 7.8
-  # (16.9 min); EDRD with grad_penalty 10 -25.2 +- 7.3 (16.7 min); EDRD without it -30.6 +- 9.2 (18.6 min).
+  # 5M steps, 100 deterministic held-out episodes, per-agent return (expert -14.3, random -53.9):
+  # defaults (no BC): EDRD seed 0 -22.8 +- 7.9, seed 1 -21.8 +- 6.7; --reward team seed 0 -48.4 +- 14.0,
+  # seed 1 -35.7 +- 9.7 (about 17 min per run). With --bc-epochs 500, seed 0: EDRD -24.6 +- 7.6 (-25.2 under
+  # load), team -25.6 +- 7.8; EDRD with grad_penalty 0 -30.6 +- 9.2.
   n_timesteps: 5000000
 
 communication:
+  # 5M steps, seed 0, no BC: EDRD -8.76 +- 8.70, team -9.92 +- 9.46 (expert -8.2, random -43.9;
+  # about 25 min per run with two runs side by side). 1M steps after BC 500: EDRD -9.68, team -10.26.
   n_timesteps: 5000000
 
 # Formation grid world (paper 5.4). Rollout length n_steps = 1.5 x map size (paper Table 7), 8 env
