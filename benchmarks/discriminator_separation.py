@@ -74,12 +74,9 @@ def measure(args: argparse.Namespace, grad_penalty: float, data: Dict[str, Dict[
 
 
 def flatten(demos, layout: TeamLayout) -> Dict[str, np.ndarray]:
-    steps = len(demos)
-    return {
-        "obs": demos.obs.reshape(steps * layout.n_agents, -1),
-        "actions": demos.actions.reshape(steps * layout.n_agents, *demos.actions.shape[2:]),
-        "types": np.tile(layout.agent_type_ids, steps),
-    }
+    """Every agent's pair of every step (time-major, as the team's blame shares need) with its type id."""
+    pairs = demos.pairs_of_agents(list(range(layout.n_agents)))
+    return {**pairs, "types": np.tile(layout.agent_type_ids, len(demos))}
 
 
 def main(argv: Sequence[str] = None) -> None:

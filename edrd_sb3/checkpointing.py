@@ -140,13 +140,10 @@ def resume_point(path: str) -> ResumePoint:
             model_path, run.checkpoint_discriminator(steps), _existing(run.checkpoint_vecnormalize(steps))
         )
     else:
-        snapshot = Snapshot(model_path, run.discriminator, _existing(run.vecnormalize))
+        snapshot = Snapshot(model_path, run.discriminator, run.vecnormalize_of(model_path))
         if os.path.abspath(model_path) == os.path.abspath(run.best_model):
-            best_vecnormalize = _existing(run.best_vecnormalize)
-            snapshot = Snapshot(model_path, run.discriminator, best_vecnormalize or snapshot.vecnormalize)
-            note = "best_model.zip has no discriminator of its own: using the run's latest one."
-            if best_vecnormalize is None:
-                note = "best_model.zip has no discriminator/VecNormalize of its own: using the run's latest ones."
+            own = "discriminator" if snapshot.vecnormalize == run.best_vecnormalize else "discriminator/VecNormalize"
+            note = f"best_model.zip has no {own} of its own: using the run's latest."
     if not os.path.isfile(snapshot.discriminator):
         raise FileNotFoundError(
             f"{model_path!r} has no matching discriminator ({snapshot.discriminator}); continue from a run folder instead."

@@ -8,7 +8,6 @@ team return, the per-agent return, the episode length and the env's metrics.
 
 import argparse
 import os
-import re
 import sys
 from typing import Any, Dict, List, Optional, Sequence, TextIO, Tuple
 
@@ -87,14 +86,8 @@ def load_run_model(path: str, algo: str, device: str = "auto") -> BaseAlgorithm:
 
 
 def run_vecnormalize(paths: RunPaths, model_path: str) -> Optional[str]:
-    """The ``VecNormalize`` statistics saved with ``model_path`` (a checkpoint's or the best model's own), else
-    the run's final ``vecnormalize.pkl``."""
-    match = re.fullmatch(r"rl_model_(\d+)_steps\.zip", os.path.basename(model_path))
-    candidates = [paths.checkpoint_vecnormalize(int(match.group(1)))] if match else []
-    if os.path.abspath(model_path) == os.path.abspath(paths.best_model):
-        candidates.append(paths.best_vecnormalize)
-    candidates.append(paths.vecnormalize)
-    return next((path for path in candidates if os.path.isfile(path)), None)
+    """The ``VecNormalize`` statistics to evaluate ``model_path`` with (see :meth:`RunPaths.vecnormalize_of`)."""
+    return paths.vecnormalize_of(model_path)
 
 
 def _summary_cells(name: str, values: np.ndarray) -> Tuple[str, str, str, str]:

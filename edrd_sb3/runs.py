@@ -52,6 +52,16 @@ class RunPaths:
     def vecnormalize(self) -> str:
         return os.path.join(self.root, "vecnormalize.pkl")
 
+    def vecnormalize_of(self, model_path: str) -> Optional[str]:
+        """The VecNormalize statistics saved with ``model_path`` (a checkpoint's or the best model's own),
+        else the run's final ``vecnormalize.pkl``; ``None`` when none exists."""
+        match = re.fullmatch(r"rl_model_(\d+)_steps\.zip", os.path.basename(model_path))
+        candidates = [self.checkpoint_vecnormalize(int(match.group(1)))] if match else []
+        if os.path.abspath(model_path) == os.path.abspath(self.best_model):
+            candidates.append(self.best_vecnormalize)
+        candidates.append(self.vecnormalize)
+        return next((path for path in candidates if os.path.isfile(path)), None)
+
     @property
     def discriminator(self) -> str:
         return os.path.join(self.root, "discriminator.pt")
