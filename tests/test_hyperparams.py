@@ -61,6 +61,7 @@ def test_code_in_overrides_is_rejected(text):
         ("policy_kwargs:{'optimizer_class':'subprocess'}", "optimizer_class"),
         ("policy_kwargs:[1, 2]", "mapping"),
         ("normalize:'yes'", "normalize"),
+        ("vf_warmup_steps:-5", "vf_warmup_steps.*non-negative"),
     ],
 )
 def test_strings_that_parse_are_still_checked(override, match):
