@@ -69,6 +69,7 @@ class Discriminator:
         max_grad_norm: float = 1.0,
         grad_penalty: float = 0.0,
         device: str = "cpu",
+        seed=None,
     ):
         if loss not in LOSSES:
             raise ValueError(f"Unknown discriminator loss {loss!r}; choose one of {LOSSES}.")
@@ -89,7 +90,10 @@ class Discriminator:
         self.mean = th.as_tensor(np.stack([s["mean"] for s in stats]), device=self.device)
         self.std = th.as_tensor(np.stack([s["std"] for s in stats]), device=self.device)
         in_dim = self.mean.shape[1]
-        self.networks = nn.ModuleList([self._make_network(in_dim, net_arch) for _ in range(self.n_types)]).to(self.device)
+        with th.random.fork_rng(devices=[]):
+            if seed is not None:
+                th.manual_seed(int(seed))
+            self.networks = nn.ModuleList([self._make_network(in_dim, net_arch) for _ in range(self.n_types)]).to(self.device)
         self.optimizer = th.optim.Adam(self.networks.parameters(), lr=learning_rate)
         self._numpy_weights: Optional[List[List[Tuple[np.ndarray, np.ndarray]]]] = None
 

@@ -181,7 +181,7 @@ def make_training_env(
     )
     wrapper_kwargs, discriminator_kwargs, _ = hp.split_edrd(hyperparams)
     discriminator_kwargs["device"] = "cpu"
-    venv = EDRDRewardWrapper(venv, demos, layout=layout, discriminator_kwargs=discriminator_kwargs, **wrapper_kwargs)
+    venv = EDRDRewardWrapper(venv, demos, layout=layout, discriminator_kwargs=discriminator_kwargs, seed=args.seed, **wrapper_kwargs)
     norm_kwargs = hp.normalize_kwargs(hyperparams)
     if norm_kwargs is None:
         return venv

@@ -56,6 +56,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
         discriminator_kwargs: Optional[Dict[str, Any]] = None,
         buffer_size: int = 200_000,
         eps: float = DEFAULT_EPS,
+        seed=None,
     ):
         super().__init__(venv)
         if mode not in REWARD_MODES:
@@ -79,7 +80,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
             venv.action_space,
             [self.expert_pairs(t)["obs"] for t in range(len(self.type_names))],
             [self.expert_pairs(t)["actions"] for t in range(len(self.type_names))],
-            **(discriminator_kwargs or {}),
+            **{"seed": seed, **(discriminator_kwargs or {})},
         )
         self.pairs = PairBuffer(buffer_size, venv.observation_space.shape, venv.action_space.shape, self._action_dtype())
         self._last_obs: Optional[np.ndarray] = None
