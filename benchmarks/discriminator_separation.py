@@ -25,11 +25,11 @@ import torch as th
 from scipy.stats import rankdata
 
 from edrd_sb3 import collect_demonstrations
-from edrd_sb3.decomposition import blame_scores, normalize_weights
-from edrd_sb3.discriminator import Discriminator
+from edrd_sb3.core.decomposition import blame_scores, normalize_weights
+from edrd_sb3.core.discriminator import Discriminator
 from edrd_sb3.envs import make_parallel_env
-from edrd_sb3.experts.sb3_policy import SB3PolicyExpert
-from edrd_sb3.layout import TeamLayout
+from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
+from edrd_sb3.core.layout import TeamLayout
 from experts import UniformRandomExpert  # benchmarks/experts.py
 
 

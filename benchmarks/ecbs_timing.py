@@ -19,7 +19,7 @@ import time
 from typing import Dict, List
 
 from edrd_sb3.envs.formation import PAPER_DENSITIES, PAPER_MAP_SIZES, FormationEnv
-from edrd_sb3.experts.formation_expert import FormationExpert, run_expert_episode
+from edrd_sb3.experts.formation_planner import FormationExpert, run_expert_episode
 
 
 def parse_counts(items: List[str]) -> Dict[int, int]:

@@ -14,7 +14,7 @@ from typing import Callable, Dict, List, Optional, Sequence
 import numpy as np
 from pettingzoo.utils.env import ParallelEnv
 
-from edrd_sb3.collection import run_episode
+from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs import get_env_spec, make_parallel_env
 from edrd_sb3.experts.base import Actions, Expert, Observations
 

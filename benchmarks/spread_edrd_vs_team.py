@@ -57,9 +57,9 @@ def bc_sweep(args: argparse.Namespace) -> List[Dict[str, Any]]:
     from stable_baselines3.common.vec_env import VecNormalize
 
     from edrd_sb3 import EDRDRewardWrapper, collect_demonstrations, load_demonstrations, make_vec_env
-    from edrd_sb3 import hyperparams as hp
-    from edrd_sb3.bc import behavior_clone
-    from edrd_sb3.evaluation import evaluate_team_policy
+    from edrd_sb3.zoo import hyperparams as hp
+    from edrd_sb3.sb3.behavior_cloning import behavior_clone
+    from edrd_sb3.sb3.team_evaluation import evaluate_team_policy
 
     th.set_num_threads(1)
     params = hp.load_hyperparams(args.algo, args.env, overrides=hp.parse_overrides(args.hyperparams))

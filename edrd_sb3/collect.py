@@ -5,9 +5,9 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from edrd_sb3.collection import collect_demonstrations, run_episode, select_episodes  # noqa: F401  (re-exported)
-from edrd_sb3.demos import save_demonstrations
-from edrd_sb3.parsing import parse_key_values
+from edrd_sb3.data.recorder import collect_demonstrations, run_episode, select_episodes  # noqa: F401  (re-exported)
+from edrd_sb3.data.demonstrations import save_demonstrations
+from edrd_sb3.zoo.parsing import parse_key_values
 
 
 def make_parser() -> argparse.ArgumentParser:
@@ -32,7 +32,7 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     expert = None
     kind = None
     if args.expert is not None:
-        from edrd_sb3.experts.sb3_policy import SB3PolicyExpert
+        from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 
         expert = SB3PolicyExpert(args.expert, deterministic=not args.stochastic, vecnormalize=args.vecnormalize)
         kind = f"sb3:{args.expert}"

@@ -14,14 +14,14 @@ from typing import Any, Dict, List, Optional, Sequence, TextIO, Tuple
 import numpy as np
 from stable_baselines3.common.base_class import BaseAlgorithm
 
-from edrd_sb3 import hyperparams as hp
-from edrd_sb3.atomic import atomic_path
+from edrd_sb3.zoo import hyperparams as hp
+from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.envs.registry import make_parallel_env
-from edrd_sb3.evaluation import (
+from edrd_sb3.sb3.team_evaluation import (
     EP_LENGTH, TEAM_RETURN, TEST_SEED_OFFSET, evaluate_team_policy, nan_mean, nan_std, record_team_episode,
 )
-from edrd_sb3.parsing import parse_key_values
-from edrd_sb3.runs import RunPaths, find_run
+from edrd_sb3.zoo.parsing import parse_key_values
+from edrd_sb3.zoo.runs import RunPaths, find_run
 
 
 def load_run_yaml(path: str) -> Dict[str, Any]:

@@ -1,7 +1,7 @@
 """Learning curves of the true team return, several runs or reward modes in one PNG.
 
 ``python -m edrd_sb3.plot -f logs --algo ppo --env spread [--exp-ids 1 2 3] [--group-by reward] -o curves.png``
-reads each run's ``evaluations.npz`` (written by :class:`~edrd_sb3.evaluation.TeamEvalCallback`):
+reads each run's ``evaluations.npz`` (written by :class:`~edrd_sb3.sb3.team_evaluation.TeamEvalCallback`):
 the mean team return over the evaluation episodes against model timesteps. Runs of one group
 (same reward mode from ``args.yml``, same algo, ...) are seeds: the line is their mean and the
 band mean +- std. A run without ``evaluations.npz`` falls back to its training ``monitor.csv``
@@ -16,11 +16,11 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from edrd_sb3 import hyperparams as hp
-from edrd_sb3.atomic import atomic_path
+from edrd_sb3.zoo import hyperparams as hp
+from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.envs.registry import make_parallel_env
 from edrd_sb3.evaluate import load_run_yaml, run_env_kwargs
-from edrd_sb3.runs import RunPaths, find_run, run_ids
+from edrd_sb3.zoo.runs import RunPaths, find_run, run_ids
 
 GROUP_BY = ("reward", "algo", "none")
 MONITOR_SUFFIX = ", training monitor"

@@ -3,9 +3,9 @@
 Pipeline: :func:`~edrd_sb3.make_vec_env` (with the team monitor) -> :class:`~edrd_sb3.EDRDRewardWrapper`
 (``--reward edrd|team|gail``) -> ``VecNormalize`` (zoo ``normalize``) -> PPO / RecurrentPPO / A2C, with
 :class:`~edrd_sb3.EDRDCallback` training the discriminator after each rollout and
-:class:`~edrd_sb3.evaluation.TeamEvalCallback` scoring the true team return. Hyperparameters come
+:class:`~edrd_sb3.sb3.team_evaluation.TeamEvalCallback` scoring the true team return. Hyperparameters come
 from ``zoo_configs/<algo>.yml`` < ``--conf-file`` < ``-params``; everything lands in
-``<log folder>/<algo>/<env>_<id>/`` (see :mod:`edrd_sb3.runs`).
+``<log folder>/<algo>/<env>_<id>/`` (see :mod:`edrd_sb3.zoo.runs`).
 
 Ctrl-C or SIGTERM saves ``interrupted.zip`` with the discriminator and VecNormalize; ``-i <run folder>``
 continues it (in a new run folder) up to the same ``n_timesteps``.
@@ -24,11 +24,11 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import CallbackList
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
-from edrd_sb3 import hyperparams as hp
-from edrd_sb3.atomic import atomic_write_text
-from edrd_sb3.bc import BCResult, CriticWarmupCallback, behavior_clone
-from edrd_sb3.callbacks import EDRDCallback
-from edrd_sb3.checkpointing import (
+from edrd_sb3.zoo import hyperparams as hp
+from edrd_sb3.core.atomic import atomic_write_text
+from edrd_sb3.sb3.behavior_cloning import BCResult, CriticWarmupCallback, behavior_clone
+from edrd_sb3.sb3.callbacks import EDRDCallback
+from edrd_sb3.zoo.snapshots import (
     ResumePoint,
     SnapshotCallback,
     StopOnRequestCallback,
@@ -37,13 +37,13 @@ from edrd_sb3.checkpointing import (
     run_snapshot,
     save_snapshot,
 )
-from edrd_sb3.collection import collect_demonstrations
-from edrd_sb3.demos import DemonstrationError, Demonstrations, load_demonstrations, save_demonstrations
+from edrd_sb3.data.recorder import collect_demonstrations
+from edrd_sb3.data.demonstrations import DemonstrationError, Demonstrations, load_demonstrations, save_demonstrations
 from edrd_sb3.envs.registry import get_env_spec, list_envs
-from edrd_sb3.evaluation import EVAL_SEED_OFFSET, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy
-from edrd_sb3.runs import RunPaths, new_run
-from edrd_sb3.vec_env import make_vec_env
-from edrd_sb3.wrappers import REWARD_MODES, EDRDRewardWrapper
+from edrd_sb3.sb3.team_evaluation import EVAL_SEED_OFFSET, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy
+from edrd_sb3.zoo.runs import RunPaths, new_run
+from edrd_sb3.sb3.vec_env import make_vec_env
+from edrd_sb3.sb3.reward_wrapper import REWARD_MODES, EDRDRewardWrapper
 
 
 def make_parser() -> argparse.ArgumentParser:

@@ -8,7 +8,7 @@ import torch as th
 from gymnasium import spaces
 from pettingzoo.utils.env import ParallelEnv
 
-from edrd_sb3.demos import Demonstrations
+from edrd_sb3.data.demonstrations import Demonstrations
 
 # Small networks: one thread is faster than several fighting over 2 cores.
 th.set_num_threads(1)

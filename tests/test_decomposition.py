@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from edrd_sb3.decomposition import (
+from edrd_sb3.core.decomposition import (
     blame_scores,
     decompose_rewards,
     expert_scores,

@@ -7,8 +7,8 @@ import pytest
 
 from edrd_sb3 import collect_demonstrations, load_demonstrations, make_vec_env, save_demonstrations
 from edrd_sb3.collect import main as collect_main
-from edrd_sb3.collection import select_episodes
-from edrd_sb3.demos import DemonstrationError, Demonstrations
+from edrd_sb3.data.recorder import select_episodes
+from edrd_sb3.data.demonstrations import DemonstrationError, Demonstrations
 
 from conftest import make_demos
 
@@ -42,7 +42,7 @@ def test_malformed_arrays_are_rejected():
 
 def test_validation_says_exactly_what_differs(team_env_factory):
     venv, _ = make_vec_env(team_env_factory, n_envs=1)
-    from edrd_sb3.demos import validate_against_env
+    from edrd_sb3.data.demonstrations import validate_against_env
 
     wrong_shape = Demonstrations(np.zeros((5, 3, 4), np.float32), np.zeros((5, 3), np.int64), np.zeros(5))
     with pytest.raises(DemonstrationError, match=r"observation shape: demos \(4,\), env \(3,\)"):

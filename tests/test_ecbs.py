@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from edrd_sb3.envs.formation import FormationEnv
 from edrd_sb3.experts.base import Expert
 from edrd_sb3.experts.ecbs import bfs_distances, plan_paths, retime_for_formation, validate_plan
-from edrd_sb3.experts.formation_expert import FormationExpert
+from edrd_sb3.experts.formation_planner import FormationExpert
 
 
 def reference_bfs(free: np.ndarray, source) -> np.ndarray:

@@ -12,7 +12,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3 import EDRDRewardWrapper, collect_demonstrations, make_vec_env
 from edrd_sb3 import evaluate, plot
-from edrd_sb3.runs import RunPaths, find_run, new_run
+from edrd_sb3.zoo.runs import RunPaths, find_run, new_run
 
 ENV_KWARGS = {"max_cycles": 5}
 

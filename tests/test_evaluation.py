@@ -7,9 +7,9 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from conftest import TeamTestEnv, make_demos
 from edrd_sb3.envs.registry import make_parallel_env
-from edrd_sb3.evaluation import TeamEvalCallback, evaluate_team_policy
-from edrd_sb3.vec_env import make_vec_env
-from edrd_sb3.wrappers import EDRDRewardWrapper
+from edrd_sb3.sb3.team_evaluation import TeamEvalCallback, evaluate_team_policy
+from edrd_sb3.sb3.vec_env import make_vec_env
+from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper
 
 
 class InfoMetricsEnv(TeamTestEnv):

@@ -10,8 +10,8 @@ import pytest
 from edrd_sb3.envs import make_parallel_env
 from edrd_sb3.envs.mpe import make_spread
 from edrd_sb3.experts.base import Actions, Expert, Observations
-from edrd_sb3.experts.mpe import CommunicationExpert, LookAheadController, PointMass, SpreadExpert
-from edrd_sb3.experts.sb3_policy import SB3PolicyExpert, detect_algo, load_sb3_model
+from edrd_sb3.experts.mpe_controllers import CommunicationExpert, LookAheadController, PointMass, SpreadExpert
+from edrd_sb3.sb3.policy_expert import SB3PolicyExpert, detect_algo, load_sb3_model
 
 
 

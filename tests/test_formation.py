@@ -16,7 +16,7 @@ from edrd_sb3.envs.formation import (
     demo_count,
 )
 from edrd_sb3.experts.ecbs import bfs_distances
-from edrd_sb3.experts.formation_expert import run_expert_episode
+from edrd_sb3.experts.formation_planner import run_expert_episode
 
 STAY, UP, DOWN, LEFT, RIGHT = range(5)
 AGENTS = ["agent_0", "agent_1", "agent_2"]

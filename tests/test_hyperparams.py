@@ -5,7 +5,7 @@ import torch as th
 import yaml
 from stable_baselines3.common.utils import LinearSchedule
 
-from edrd_sb3 import hyperparams as hp
+from edrd_sb3.zoo import hyperparams as hp
 
 
 @pytest.mark.parametrize("algo", ["ppo", "recurrent_ppo", "a2c"])

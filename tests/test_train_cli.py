@@ -13,8 +13,8 @@ import torch as th
 import yaml
 
 from edrd_sb3 import collect_demonstrations, save_demonstrations, train
-from edrd_sb3.checkpointing import StopOnRequestCallback, resume_point, saved_timesteps
-from edrd_sb3.runs import RunPaths
+from edrd_sb3.zoo.snapshots import StopOnRequestCallback, resume_point, saved_timesteps
+from edrd_sb3.zoo.runs import RunPaths
 
 # 2 copies x 3 agents = 6 slots, 32 steps per rollout: 192 timesteps per rollout.
 TINY = ["-params", "n_envs:2", "n_steps:32", "edrd.n_updates:2", "edrd.batch_size:64"]
@@ -98,7 +98,7 @@ def test_interrupt_then_resume_reaches_the_same_budget_with_the_saved_discrimina
     assert second["num_timesteps"] == 4 * ROLLOUT  # what the uninterrupted run reaches
     assert second["run_folder"].endswith("spread_2")
     assert all(th.equal(seen["networks"][k], saved[k]) for k in saved)
-    from edrd_sb3.experts.sb3_policy import load_vecnormalize
+    from edrd_sb3.sb3.policy_expert import load_vecnormalize
 
     # Restored statistics; learn()'s first reset then adds one observation per slot (6), as SB3 always does.
     assert seen["obs_count"] == pytest.approx(load_vecnormalize(paths.vecnormalize).obs_rms.count + 6)
@@ -115,7 +115,7 @@ def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(t
     timesteps = np.load(RunPaths(second["run_folder"], "spread").evaluations)["timesteps"]
     assert timesteps.tolist() == [ROLLOUT, 2 * ROLLOUT, 3 * ROLLOUT, 4 * ROLLOUT]
     from edrd_sb3 import plot
-    from edrd_sb3.runs import find_run
+    from edrd_sb3.zoo.runs import find_run
 
     runs = {i: find_run(str(tmp_path), "ppo", "spread", i) for i in (1, 2)}
     assert plot.superseded_runs(runs) == {1: 2}

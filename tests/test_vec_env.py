@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from edrd_sb3 import TeamLayout, make_vec_env
-from edrd_sb3.vec_env import team_rewards
+from edrd_sb3.sb3.vec_env import team_rewards
 
 
 def test_layout_groups_slots_by_team(team_env_factory):

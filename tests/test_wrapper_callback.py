@@ -9,7 +9,7 @@ from stable_baselines3.common.logger import configure
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3 import EDRDCallback, EDRDRewardWrapper, make_vec_env
-from edrd_sb3.demos import DemonstrationError
+from edrd_sb3.data.demonstrations import DemonstrationError
 
 from conftest import make_demos
 

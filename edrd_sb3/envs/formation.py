@@ -4,7 +4,7 @@ The formation grid world of the paper's §5.4, as a pure-numpy PettingZoo ``Para
 Three agents start in formation in the top-right corner of a square map with random obstacles and
 must reach the same formation in the bottom-left corner without hitting anything. Ten settings are
 registered, ``formation-<map_size>-<obstacle_density>`` for map sizes 32..512 and densities
-0.05/0.15, each with an ECBS expert (:mod:`edrd_sb3.experts.formation_expert`).
+0.05/0.15, each with an ECBS expert (:mod:`edrd_sb3.experts.formation_planner`).
 """
 
 import math
@@ -499,7 +499,7 @@ def formation_metrics(env: ParallelEnv) -> Dict[str, float]:
 
 
 def _formation_expert(env: ParallelEnv):
-    from edrd_sb3.experts.formation_expert import FormationExpert
+    from edrd_sb3.experts.formation_planner import FormationExpert
 
     return FormationExpert(env)
 

@@ -46,13 +46,13 @@ def communication_metrics(env: ParallelEnv) -> Dict[str, float]:
 
 
 def _spread_expert(env: ParallelEnv):
-    from edrd_sb3.experts.mpe import SpreadExpert
+    from edrd_sb3.experts.mpe_controllers import SpreadExpert
 
     return SpreadExpert(env)
 
 
 def _communication_expert(env: ParallelEnv):
-    from edrd_sb3.experts.mpe import CommunicationExpert
+    from edrd_sb3.experts.mpe_controllers import CommunicationExpert
 
     return CommunicationExpert(env)
 

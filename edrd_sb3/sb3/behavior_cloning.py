@@ -19,7 +19,7 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
-from edrd_sb3.demos import Demonstrations
+from edrd_sb3.data.demonstrations import Demonstrations
 
 
 @dataclass

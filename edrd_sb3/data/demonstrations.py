@@ -13,7 +13,7 @@ from typing import Any, Dict, List, Optional
 import numpy as np
 from gymnasium import spaces
 
-from edrd_sb3.atomic import atomic_path
+from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.version import __version__
 
 FORMAT_VERSION = 1
@@ -199,7 +199,7 @@ def validate_against_env(demos: Demonstrations, env: Any) -> None:
     from pettingzoo.utils.env import ParallelEnv
 
     from edrd_sb3.envs.registry import make_parallel_env
-    from edrd_sb3.vec_env import PettingZooVecEnv, find_wrapper
+    from edrd_sb3.sb3.vec_env import PettingZooVecEnv, find_wrapper
 
     if isinstance(env, str):
         env = make_parallel_env(env)

@@ -6,10 +6,10 @@ from typing import Any, Dict, List, Optional, Sequence
 import numpy as np
 from tqdm.auto import tqdm
 
-from edrd_sb3.demos import Demonstrations, describe_space
+from edrd_sb3.data.demonstrations import Demonstrations, describe_space
 from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
 from edrd_sb3.experts.base import Expert
-from edrd_sb3.layout import default_agent_type
+from edrd_sb3.core.layout import default_agent_type
 
 
 def run_episode(env: Any, expert: Expert, seed: Optional[int]) -> Dict[str, Any]:

@@ -15,7 +15,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvObs, VecEnvStepReturn
 
 from edrd_sb3.envs.registry import EnvLike, make_parallel_env
-from edrd_sb3.layout import TeamLayout
+from edrd_sb3.core.layout import TeamLayout
 
 
 def team_rewards(rewards: np.ndarray, layout: TeamLayout, reduce: str = "mean") -> np.ndarray:

@@ -22,8 +22,8 @@ from stable_baselines3 import A2C, PPO
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.utils import LinearSchedule
 
-from edrd_sb3.parsing import parse_key_values, parse_literal
-from edrd_sb3.wrappers import REWARD_MODES
+from edrd_sb3.zoo.parsing import parse_key_values, parse_literal
+from edrd_sb3.sb3.reward_wrapper import REWARD_MODES
 
 ALGO_ALIASES = {"ppo_lstm": "recurrent_ppo"}
 ALGO_NAMES = ("ppo", "recurrent_ppo", "a2c")
@@ -52,7 +52,7 @@ EDRD_DEFAULTS: Dict[str, Any] = {
 EDRD_WRAPPER_KEYS = ("sign_aware", "bonus_coef", "team_reward", "buffer_size")
 EDRD_DISCRIMINATOR_KEYS = ("net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty")
 EDRD_CALLBACK_KEYS = ("n_updates", "batch_size", "train_every")
-# The ``bc:`` block: behaviour-cloning warm start (see edrd_sb3.bc.behavior_clone).
+# The ``bc:`` block: behaviour-cloning warm start (see edrd_sb3.sb3.behavior_cloning.behavior_clone).
 BC_DEFAULTS: Dict[str, Any] = {"batch_size": 256, "learning_rate": 1e-3, "val_fraction": 0.1}
 NORMALIZE_KEYS = ("norm_obs", "norm_reward", "clip_obs", "clip_reward", "gamma", "epsilon")
 # Constructor arguments set by train.py itself, never from the zoo.
@@ -108,9 +108,9 @@ def valid_keys(algo: str) -> List[str]:
 def zoo_folders() -> List[str]:
     """Where the zoo YAML files are looked for: the source tree (editable install), then the
     ``share/edrd_sb3/zoo_configs`` data folder of a regular install."""
-    here = os.path.dirname(os.path.abspath(__file__))
+    package = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     return [
-        os.path.join(os.path.dirname(here), "zoo_configs"),
+        os.path.join(os.path.dirname(package), "zoo_configs"),
         os.path.join(sys.prefix, "share", "edrd_sb3", "zoo_configs"),
     ]
 

@@ -24,9 +24,9 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
-from edrd_sb3.atomic import atomic_path
-from edrd_sb3.discriminator import Discriminator
-from edrd_sb3.runs import RunPaths
+from edrd_sb3.core.atomic import atomic_path
+from edrd_sb3.core.discriminator import Discriminator
+from edrd_sb3.zoo.runs import RunPaths
 
 
 @dataclass(frozen=True)

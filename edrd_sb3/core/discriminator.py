@@ -12,7 +12,7 @@ import torch as th
 from gymnasium import spaces
 from torch import nn
 
-from edrd_sb3.atomic import atomic_path
+from edrd_sb3.core.atomic import atomic_path
 
 LOSSES = ("least_squares", "bce")
 

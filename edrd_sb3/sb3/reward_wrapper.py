@@ -6,12 +6,12 @@ import numpy as np
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepReturn
 
-from edrd_sb3.buffer import PairBuffer
-from edrd_sb3.decomposition import DEFAULT_EPS, imitation_rewards, reward_shares, rewards_from_shares, share_entropy
-from edrd_sb3.demos import Demonstrations, load_demonstrations, validate_demonstrations
-from edrd_sb3.discriminator import Discriminator
-from edrd_sb3.layout import TeamLayout, make_layout
-from edrd_sb3.vec_env import PettingZooVecEnv, find_wrapper, team_rewards
+from edrd_sb3.core.pair_buffer import PairBuffer
+from edrd_sb3.core.decomposition import DEFAULT_EPS, imitation_rewards, reward_shares, rewards_from_shares, share_entropy
+from edrd_sb3.data.demonstrations import Demonstrations, load_demonstrations, validate_demonstrations
+from edrd_sb3.core.discriminator import Discriminator
+from edrd_sb3.core.layout import TeamLayout, make_layout
+from edrd_sb3.sb3.vec_env import PettingZooVecEnv, find_wrapper, team_rewards
 
 REWARD_MODES = ("edrd", "team", "gail")
 
@@ -32,7 +32,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
     :param mode: ``"edrd"`` (default), ``"team"`` (no rewriting: the IPPO baseline) or ``"gail"``
         (r_i = -log(1 - D_i), team reward ignored)
     :param sign_aware: when R < 0 split by blame (least expert-like agent pays most) instead of
-        literal eq. 20; see :func:`edrd_sb3.decomposition.reward_shares`
+        literal eq. 20; see :func:`edrd_sb3.core.decomposition.reward_shares`
     :param bonus_coef: adds ``bonus_coef * zeta_i`` to every reward (0: shares sum exactly to R)
     :param team_reward: how slot rewards make the team reward, ``"mean"`` or ``"sum"``
     :param discriminator: an existing :class:`Discriminator` (default: a new one from the demos)

@@ -6,14 +6,14 @@ from typing import Dict, List, Optional
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
-from edrd_sb3.vec_env import find_wrapper
-from edrd_sb3.wrappers import EDRDRewardWrapper
+from edrd_sb3.sb3.vec_env import find_wrapper
+from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper
 
 
 class EDRDCallback(BaseCallback):
     """
     At the end of every rollout, train the discriminators of the model's
-    :class:`~edrd_sb3.wrappers.EDRDRewardWrapper` (found in the env chain) for ``n_updates``
+    :class:`~edrd_sb3.sb3.reward_wrapper.EDRDRewardWrapper` (found in the env chain) for ``n_updates``
     minibatch steps per agent type, on the rollout's agent pairs (label 0) vs expert pairs (label 1).
     Logs under ``edrd/``: ``loss``, ``expert_accuracy``, ``agent_accuracy``, ``d_expert``,
     ``d_agent``, ``share_entropy`` (``<name>/<type>`` when agents are heterogeneous).

@@ -2,9 +2,9 @@
 
 Training sees the decomposed (EDRD) reward and a VecEnv with one slot per agent; neither is what a
 team achieves. :func:`evaluate_team_policy` plays whole episodes of the PettingZoo env itself with
-the shared policy acting for every agent (:class:`~edrd_sb3.experts.sb3_policy.SB3PolicyExpert`)
+the shared policy acting for every agent (:class:`~edrd_sb3.sb3.policy_expert.SB3PolicyExpert`)
 and scores each episode by the env's own rewards: the team return is the mean over agents of the
-rewards of a step, summed over the episode (see :func:`edrd_sb3.collection.run_episode`).
+rewards of a step, summed over the episode (see :func:`edrd_sb3.data.recorder.run_episode`).
 :class:`TeamEvalCallback` does this periodically during ``model.learn``.
 """
 
@@ -19,11 +19,11 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
-from edrd_sb3.atomic import atomic_path
-from edrd_sb3.collection import run_episode
+from edrd_sb3.core.atomic import atomic_path
+from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
-from edrd_sb3.experts.sb3_policy import SB3PolicyExpert
-from edrd_sb3.runs import RunPaths
+from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
+from edrd_sb3.zoo.runs import RunPaths
 
 # Episode seeds. A run with --seed s collects its demonstrations from episodes s, s + 1, ... and
 # its env copies start from the same seeds; evaluations use blocks far from those, so a cloned
@@ -41,7 +41,7 @@ IGNORED_INFO_KEYS = ("TimeLimit.truncated", "terminal_observation", "episode", "
 
 class EpisodeRecorder(BaseParallelWrapper):
     """
-    Keeps what :func:`~edrd_sb3.collection.run_episode` does not return: the infos of the last step
+    Keeps what :func:`~edrd_sb3.data.recorder.run_episode` does not return: the infos of the last step
     and, with ``record_frames=True``, one ``env.render()`` frame after the reset and every step.
 
     :param env: the PettingZoo ParallelEnv to record (built with ``render_mode="rgb_array"`` for frames)
