@@ -12,7 +12,8 @@ import pytest
 import torch as th
 import yaml
 
-from edrd_sb3 import collect_demonstrations, save_demonstrations, train
+from edrd_sb3 import EDRDCallback, collect_demonstrations, save_demonstrations, train
+from edrd_sb3.zoo import experiment
 from edrd_sb3.zoo.snapshots import StopOnRequestCallback, resume_point, saved_timesteps
 from edrd_sb3.zoo.runs import RunPaths
 
@@ -77,7 +78,7 @@ class _RaiseAt(StopOnRequestCallback):
 
 def test_interrupt_then_resume_reaches_the_same_budget_with_the_saved_discriminator(tmp_path, tiny_demos, monkeypatch):
     with monkeypatch.context() as patch:
-        patch.setattr(train, "StopOnRequestCallback", _RaiseAt)
+        patch.setattr(experiment, "StopOnRequestCallback", _RaiseAt)
         first = run(tmp_path, tiny_demos)
     paths = RunPaths(first["run_folder"], "spread")
     assert first["interrupted"] == "KeyboardInterrupt" and first["model"] == paths.interrupted_model
@@ -86,14 +87,14 @@ def test_interrupt_then_resume_reaches_the_same_budget_with_the_saved_discrimina
     saved = th.load(paths.discriminator, weights_only=True)["networks"]
 
     seen = {}
-    original_init = train.EDRDCallback._init_callback
+    original_init = EDRDCallback._init_callback
 
     def record(self):
         original_init(self)
-        seen["networks"] = {k: v.clone() for k, v in self.wrapper.discriminator.networks.state_dict().items()}
+        seen["networks"] = {k: v.clone() for k, v in self.reward_model.discriminators.networks.state_dict().items()}
         seen["obs_count"] = self.model.get_vec_normalize_env().obs_rms.count
 
-    monkeypatch.setattr(train.EDRDCallback, "_init_callback", record)
+    monkeypatch.setattr(EDRDCallback, "_init_callback", record)
     second = train.main(["-i", paths.root, "-f", str(tmp_path), "--verbose", "0", "--final-eval-episodes", "0", "--eval-freq", "0"])
     assert second["num_timesteps"] == 4 * ROLLOUT  # what the uninterrupted run reaches
     assert second["run_folder"].endswith("spread_2")
@@ -109,7 +110,7 @@ def test_interrupt_then_resume_reaches_the_same_budget_with_the_saved_discrimina
 def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(tmp_path, tiny_demos, monkeypatch):
     evals = ["--eval-freq", str(ROLLOUT), "--eval-episodes", "1"]
     with monkeypatch.context() as patch:
-        patch.setattr(train, "StopOnRequestCallback", _RaiseAt)
+        patch.setattr(experiment, "StopOnRequestCallback", _RaiseAt)
         first = run(tmp_path, tiny_demos, *evals)
     second = train.main(["-i", first["run_folder"], "-f", str(tmp_path), "--verbose", "0", "--final-eval-episodes", "0", *evals])
     timesteps = np.load(RunPaths(second["run_folder"], "spread").evaluations)["timesteps"]
@@ -170,3 +171,31 @@ def test_configuration_mistakes_end_with_one_error_line_and_no_run_folder(tmp_pa
     err = capsys.readouterr().err
     assert err.startswith("python -m edrd_sb3.train: error:") and message in err
     assert os.listdir(tmp_path) == []
+
+
+def _parameters(summary):
+    from stable_baselines3 import PPO
+
+    policy = PPO.load(summary["model"]).policy.state_dict()
+    disc = th.load(os.path.join(summary["run_folder"], "discriminator.pt"), weights_only=True)["networks"]
+    return list(policy.values()) + list(disc.values())
+
+
+@pytest.mark.parametrize("num_cpus", [0, 2])
+def test_the_same_seed_gives_a_bit_identical_run_and_another_seed_does_not(tmp_path, tiny_demos, num_cpus):
+    cpus = ["--num-cpus", str(num_cpus)]
+    first = _parameters(run(tmp_path, tiny_demos, "--seed", "7", *cpus, n=2 * ROLLOUT))
+    again = _parameters(run(tmp_path, tiny_demos, "--seed", "7", *cpus, n=2 * ROLLOUT))
+    other = _parameters(run(tmp_path, tiny_demos, "--seed", "8", *cpus, n=2 * ROLLOUT))
+    assert all(th.equal(a, b) for a, b in zip(first, again))
+    assert not all(th.equal(a, b) for a, b in zip(first, other))
+
+
+def test_team_mode_needs_no_demonstrations(tmp_path):
+    summary = train.main(
+        ["--algo", "ppo", "--env", "spread", "-n", str(ROLLOUT), "-f", str(tmp_path), "--reward", "team", "--verbose", "0",
+         "--eval-freq", "0", "--final-eval-episodes", "0", *TINY, *TINY_PPO]
+    )
+    paths = RunPaths(summary["run_folder"], "spread")
+    assert os.path.isfile(paths.final_model)
+    assert not os.path.exists(paths.demonstrations) and not os.path.exists(paths.discriminator)

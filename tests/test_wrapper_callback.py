@@ -41,7 +41,22 @@ def test_team_mode_leaves_rewards_untouched(team_env_factory):
     venv.reset()
     _, rewards, _, _ = step_all(venv)
     np.testing.assert_allclose(rewards, np.repeat([-2.0, -1.0, 0.0, 1.0], 3))
-    assert len(venv.pairs) == 0
+    assert venv.reward_model is None  # no discriminator is built, trained or fed
+
+
+def test_uniform_mode_splits_r_evenly_without_a_discriminator(team_env_factory):
+    venv, _ = make_vec_env(team_env_factory, n_envs=4, seed=0)
+    venv = EDRDRewardWrapper(venv, mode="uniform")  # needs no demonstrations
+    venv.reset()
+    _, rewards, _, infos = step_all(venv)
+    np.testing.assert_allclose(rewards, np.repeat([-2.0, -1.0, 0.0, 1.0], 3) / 3, atol=1e-6)
+    assert {info["reward_share"] for info in infos} == {1 / 3}
+
+
+def test_edrd_mode_without_demonstrations_says_what_to_pass(team_env_factory):
+    venv, _ = make_vec_env(team_env_factory, n_envs=2)
+    with pytest.raises(ValueError, match="pass demonstrations"):
+        EDRDRewardWrapper(venv)
 
 
 def test_gail_mode_ignores_the_team_reward(team_env_factory):
@@ -55,15 +70,15 @@ def test_pairs_are_the_observation_before_the_action(team_env_factory):
     venv = edrd_env(team_env_factory)
     obs0 = venv.reset()
     step_all(venv, action=2)
-    np.testing.assert_array_equal(venv.pairs.obs[:12], obs0)
-    np.testing.assert_array_equal(venv.pairs.actions[:12], 2)
+    np.testing.assert_array_equal(venv.reward_model.pairs.obs[:12], obs0)
+    np.testing.assert_array_equal(venv.reward_model.pairs.actions[:12], 2)
 
 
 @pytest.mark.parametrize("loss", ["least_squares", "bce"])
 def test_discriminator_separates_a_separable_case(team_env_factory, loss):
     # expert always plays 0; the agents (uniform random) rarely do
-    venv = edrd_env(team_env_factory, discriminator_kwargs=dict(loss=loss))
-    callback = EDRDCallback(n_updates=40, batch_size=64, learning_rate=3e-3, seed=0)
+    venv = edrd_env(team_env_factory, loss=loss)
+    callback = EDRDCallback(n_updates=40, batch_size=64, learning_rate=3e-3)
     model = PPO("MlpPolicy", venv, n_steps=16, batch_size=192, n_epochs=1, learning_rate=0.0, seed=0)
     model.learn(16 * 12 * 4, callback=callback)
     m = callback.last_metrics
@@ -71,14 +86,14 @@ def test_discriminator_separates_a_separable_case(team_env_factory, loss):
     # and the share follows D: an agent that acts like the expert gets more of a positive R
     obs = venv.reset()
     actions = np.tile([0, 1, 2], 4)
-    d = venv.discriminator.predict_proba(obs, actions, venv.slot_type_ids).reshape(4, 3)
+    d = venv.reward_model.score(obs, actions).reshape(4, 3)
     assert (d[:, 0] > d[:, 1]).all() and (d[:, 0] > d[:, 2]).all()
 
 
 def test_gradient_penalty_keeps_the_discriminator_from_saturating(team_env_factory):
     def d_agent_after_training(grad_penalty):
-        venv = edrd_env(team_env_factory, discriminator_kwargs=dict(grad_penalty=grad_penalty, learning_rate=3e-3))
-        callback = EDRDCallback(n_updates=60, batch_size=64, seed=0)
+        venv = edrd_env(team_env_factory, grad_penalty=grad_penalty, learning_rate=3e-3)
+        callback = EDRDCallback(n_updates=60, batch_size=64)
         PPO("MlpPolicy", venv, n_steps=16, batch_size=192, n_epochs=1, learning_rate=0.0, seed=0).learn(
             16 * 12 * 4, callback=callback
         )
@@ -111,7 +126,7 @@ def test_works_below_vecnormalize(team_env_factory):
     model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, seed=0)
     callback = EDRDCallback(n_updates=1, batch_size=16)
     model.learn(100, callback=callback)
-    assert callback.wrapper is venv.venv
+    assert callback.reward_model is venv.venv.reward_model
 
 
 def test_callback_without_wrapper_says_what_to_do(team_env_factory):
@@ -126,12 +141,14 @@ def test_discriminator_state_round_trips(team_env_factory, tmp_path):
     model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, seed=0)
     path = str(tmp_path / "disc.pt")
     model.learn(100, callback=EDRDCallback(n_updates=3, save_path=path))
-    fresh = edrd_env(team_env_factory)
-    model2 = PPO("MlpPolicy", fresh, n_steps=8, batch_size=32, seed=0)
-    callback = EDRDCallback(n_updates=0, load_path=path)
-    model2.learn(8, callback=callback)
-    for a, b in zip(venv.discriminator.networks.parameters(), fresh.discriminator.networks.parameters()):
+    fresh = edrd_env(team_env_factory, seed=1)
+    trained = venv.reward_model.discriminators.networks.parameters()
+    assert not all(th.equal(a, b) for a, b in zip(trained, fresh.reward_model.discriminators.networks.parameters()))
+    fresh.reward_model.load(path)
+    for a, b in zip(venv.reward_model.discriminators.networks.parameters(), fresh.reward_model.discriminators.networks.parameters()):
         assert th.equal(a, b)
+    # the minibatch sampling continues where the saved model stopped
+    assert fresh.reward_model.rng.bit_generator.state == venv.reward_model.rng.bit_generator.state
 
 
 def test_heterogeneous_agents_get_one_discriminator_per_type(tmp_path):
@@ -140,7 +157,7 @@ def test_heterogeneous_agents_get_one_discriminator_per_type(tmp_path):
     demos = collect_demonstrations("communication", 60, progress=False)
     venv, layout = make_vec_env("communication", n_envs=2, seed=0)
     venv = EDRDRewardWrapper(venv, demos)
-    assert len(venv.discriminator.networks) == 2 and layout.type_names == ["speaker", "listener"]
+    assert len(venv.reward_model.discriminators.networks) == 2 and layout.type_names == ["speaker", "listener"]
     callback = EDRDCallback(n_updates=2, batch_size=16)
     PPO("MlpPolicy", venv, n_steps=8, batch_size=16, seed=0).learn(32, callback=callback)
     assert "loss/speaker" in callback.last_metrics and "loss/listener" in callback.last_metrics
@@ -170,21 +187,21 @@ def test_fast_scoring_matches_the_torch_networks_after_training(tmp_path):
     PPO("MlpPolicy", venv, n_steps=8, batch_size=48, seed=0).learn(96, callback=EDRDCallback(n_updates=3, batch_size=16))
     obs = venv.reset()
     actions = np.arange(venv.num_envs) % 5
-    disc = venv.discriminator
+    disc = venv.reward_model.discriminators
     expected = np.empty(venv.num_envs)
     with th.no_grad():
         for type_id in (0, 1):
-            rows = venv.slot_type_ids == type_id
+            rows = venv.layout.slot_type_ids == type_id
             expected[rows] = th.sigmoid(disc.logits(obs[rows], actions[rows], type_id)).numpy()
-    np.testing.assert_allclose(disc.predict_proba(obs, actions, venv.slot_type_ids), expected, rtol=1e-5, atol=1e-6)
+    np.testing.assert_allclose(venv.reward_model.score(obs, actions), expected, rtol=1e-5, atol=1e-6)
 
 
 def test_diverged_discriminator_raises(team_env_factory):
     venv = edrd_env(team_env_factory)
     venv.reset()
     with th.no_grad():
-        next(venv.discriminator.networks.parameters()).fill_(float("nan"))
-    venv.discriminator.refresh()
+        next(venv.reward_model.discriminators.networks.parameters()).fill_(float("nan"))
+    venv.reward_model.discriminators.refresh()
     with pytest.raises(FloatingPointError, match="discriminator produced NaN"):
         step_all(venv)
 
@@ -215,3 +232,14 @@ def test_agents_flagged_inactive_get_nothing_and_the_team_still_sums_to_r(team_e
     _, rewards, _, infos = step_all(venv)
     assert rewards[1] == 0.0 and infos[1]["reward_share"] == 0.0
     np.testing.assert_allclose(rewards.reshape(4, 3).sum(axis=1), [-2.0, -1.0, 0.0, 1.0], atol=1e-5)
+
+
+def test_same_seed_gives_the_same_discriminator_and_another_seed_does_not(team_env_factory):
+    def trained(seed):
+        venv = edrd_env(team_env_factory, seed=seed)
+        PPO("MlpPolicy", venv, n_steps=8, batch_size=32, seed=seed).learn(96, callback=EDRDCallback(n_updates=3, batch_size=16))
+        return [p.detach().clone() for p in venv.reward_model.discriminators.networks.parameters()]
+
+    first, again, other = trained(3), trained(3), trained(4)
+    assert all(th.equal(a, b) for a, b in zip(first, again))
+    assert not all(th.equal(a, b) for a, b in zip(first, other))

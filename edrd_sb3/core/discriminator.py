@@ -38,9 +38,9 @@ def feature_statistics(features: np.ndarray, min_std: float = 1e-2) -> Dict[str,
     return {"mean": features.mean(axis=0).astype(np.float32), "std": np.maximum(features.std(axis=0), min_std).astype(np.float32)}
 
 
-class Discriminator:
+class DiscriminatorSet:
     """
-    The set of discriminators of one team and their optimiser.
+    The discriminators of one team (one network per agent type) and their optimiser.
 
     :param observation_space: per-agent observation space (a Box)
     :param action_space: per-agent action space
@@ -51,10 +51,10 @@ class Discriminator:
     :param learning_rate: Adam learning rate
     :param loss: ``"least_squares"`` (paper §4: expert -> 1, agent -> 0) or ``"bce"`` (eq. 15)
     :param max_grad_norm: gradient clipping
-    :param grad_penalty: weight of an R1 gradient penalty on expert inputs (0: off). With a few
-        dozen demonstrations an unregularised D separates perfectly, D -> 0 for every agent, and
-        the shares become ratios of tiny numbers; the penalty keeps D smooth and informative.
+    :param grad_penalty: weight of an R1 gradient penalty on expert inputs (0: off). Without it,
+        D saturates on small demonstration sets and the shares become ratios of tiny numbers.
     :param device: torch device
+    :param seed: seed of the initial weights (the global torch RNG is left untouched)
     """
 
     def __init__(
@@ -67,9 +67,9 @@ class Discriminator:
         learning_rate: float = 3e-4,
         loss: str = "least_squares",
         max_grad_norm: float = 1.0,
-        grad_penalty: float = 0.0,
+        grad_penalty: float = 10.0,
         device: str = "cpu",
-        seed=None,
+        seed: Optional[int] = None,
     ):
         if loss not in LOSSES:
             raise ValueError(f"Unknown discriminator loss {loss!r}; choose one of {LOSSES}.")
@@ -231,12 +231,13 @@ class Discriminator:
         self.std = state["std"].to(self.device)
         self._numpy_weights = None
 
-    def save(self, path: str) -> None:
-        """Save networks, optimiser and normalisation atomically (write, then rename)."""
+    def save(self, path: str, extra: Optional[Dict[str, object]] = None) -> None:
+        """Save networks, optimiser and normalisation (and ``extra``) atomically (write, then rename)."""
         with atomic_path(path, suffix=".pt") as tmp:
-            th.save(self.state_dict(), tmp)
+            th.save({**self.state_dict(), "extra": dict(extra or {})}, tmp)
 
-    def load(self, path: str) -> None:
-        """Restore a state saved by :meth:`save` (loaded with ``weights_only=True``)."""
-        self.load_state_dict(th.load(path, map_location=self.device, weights_only=True))
-
+    def load(self, path: str) -> Dict[str, object]:
+        """Restore a state saved by :meth:`save` (loaded with ``weights_only=True``); returns its ``extra``."""
+        state = th.load(path, map_location=self.device, weights_only=True)
+        self.load_state_dict(state)
+        return dict(state.get("extra") or {})

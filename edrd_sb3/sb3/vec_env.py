@@ -141,20 +141,26 @@ class TeamVecMonitor(VecEnvWrapper):
 
     :param venv: a VecEnv with a ``layout`` (see :func:`make_vec_env`)
     :param filename: where to write the monitor CSV (``None`` for no file)
-    :param team_reward: how slot rewards make the team reward (``"mean"`` or ``"sum"``)
+    :param team_reduction: how slot rewards make the team reward (``"mean"`` or ``"sum"``)
     """
 
-    def __init__(self, venv: VecEnv, layout: TeamLayout, filename: Optional[str] = None, team_reward: str = "mean"):
+    def __init__(self, venv: VecEnv, layout: TeamLayout, filename: Optional[str] = None, team_reduction: str = "mean"):
         super().__init__(venv)
         self.layout = layout
-        self.team_reward = team_reward
+        self.team_reduction = team_reduction
         self.t_start = time.time()
-        self.results_writer = None
+        self.results_writer: Optional[ResultsWriter] = None
         if filename is not None:
-            self.results_writer = ResultsWriter(filename, header={"t_start": self.t_start, "env_id": "team"})
+            self.open_log(filename)
         self.episode_returns = np.zeros(layout.n_teams, dtype=np.float64)
         self.episode_lengths = np.zeros(layout.n_teams, dtype=np.int64)
         self.episode_count = 0
+
+    def open_log(self, filename: str) -> None:
+        """Start writing finished team episodes to the monitor CSV ``filename``."""
+        if self.results_writer is not None:
+            self.results_writer.close()
+        self.results_writer = ResultsWriter(filename, header={"t_start": self.t_start, "env_id": "team"})
 
     def reset(self) -> VecEnvObs:
         obs = self.venv.reset()
@@ -164,7 +170,7 @@ class TeamVecMonitor(VecEnvWrapper):
 
     def step_wait(self) -> VecEnvStepReturn:
         obs, rewards, dones, infos = self.venv.step_wait()
-        self.episode_returns += team_rewards(rewards, self.layout, self.team_reward)
+        self.episode_returns += team_rewards(rewards, self.layout, self.team_reduction)
         self.episode_lengths += 1
         team_done = self.layout.to_teams(np.asarray(dones, dtype=bool)).all(axis=1)
         for team in np.flatnonzero(team_done):
@@ -196,7 +202,7 @@ def make_vec_env(
     agent_types: Optional[Sequence[str]] = None,
     monitor: bool = True,
     monitor_file: Optional[str] = None,
-    team_reward: str = "mean",
+    team_reduction: str = "mean",
 ) -> Tuple[VecEnv, TeamLayout]:
     """
     Build a parameter-shared SB3 VecEnv from a PettingZoo ParallelEnv.
@@ -209,7 +215,7 @@ def make_vec_env(
     :param agent_types: type of each agent (default: agent name without its index)
     :param monitor: wrap in :class:`TeamVecMonitor` (true team return per team episode)
     :param monitor_file: monitor CSV path (with ``monitor=True``)
-    :param team_reward: how slot rewards combine into the team reward, ``"mean"`` or ``"sum"``
+    :param team_reduction: how slot rewards combine into the team reward, ``"mean"`` or ``"sum"``
     :return: the VecEnv and its :class:`TeamLayout`
     """
     import supersuit as ss
@@ -222,7 +228,7 @@ def make_vec_env(
     concat = ss.concat_vec_envs_v1(markov_env, n_envs, num_cpus=num_cpus, base_class="gymnasium")
     venv: VecEnv = PettingZooVecEnv(concat, layout)
     if monitor:
-        venv = TeamVecMonitor(venv, layout, filename=monitor_file, team_reward=team_reward)
+        venv = TeamVecMonitor(venv, layout, filename=monitor_file, team_reduction=team_reduction)
     if seed is not None:
         venv.seed(seed)
     return venv, layout

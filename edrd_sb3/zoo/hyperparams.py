@@ -22,8 +22,12 @@ from stable_baselines3 import A2C, PPO
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.utils import LinearSchedule
 
+from edrd_sb3.core.discriminator import DiscriminatorSet
+from edrd_sb3.core.reward_model import EDRDRewardModel
+from edrd_sb3.sb3.behavior_cloning import behavior_clone
+from edrd_sb3.sb3.callbacks import EDRDCallback
+from edrd_sb3.sb3.reward_wrapper import REWARD_MODES, EDRDRewardWrapper
 from edrd_sb3.zoo.parsing import parse_key_values, parse_literal
-from edrd_sb3.sb3.reward_wrapper import REWARD_MODES
 
 ALGO_ALIASES = {"ppo_lstm": "recurrent_ppo"}
 ALGO_NAMES = ("ppo", "recurrent_ppo", "a2c")
@@ -33,27 +37,28 @@ ZOO_KEYS = (
     "n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "n_demos", "bc_epochs", "vf_warmup_steps", "bc", "edrd",
 )
 # The ``edrd:`` block: reward mode and decomposition (EDRDRewardWrapper), discriminator network
-# (Discriminator), and its training schedule (EDRDCallback).
-EDRD_DEFAULTS: Dict[str, Any] = {
-    "mode": "edrd",
-    "sign_aware": True,
-    "bonus_coef": 0.0,
-    "team_reward": "mean",
-    "buffer_size": 200_000,
-    "net_arch": [64, 64],
-    "learning_rate": 3e-4,
-    "loss": "least_squares",
-    "max_grad_norm": 1.0,
-    "grad_penalty": 0.0,
-    "n_updates": 5,
-    "batch_size": 256,
-    "train_every": 1,
-}
-EDRD_WRAPPER_KEYS = ("sign_aware", "bonus_coef", "team_reward", "buffer_size")
-EDRD_DISCRIMINATOR_KEYS = ("net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty")
+# (DiscriminatorSet) and its buffer (EDRDRewardModel), and its training schedule (EDRDCallback).
+# The defaults are those of the constructors: written once, there.
+EDRD_WRAPPER_KEYS = ("mode", "sign_aware", "bonus_coef", "team_reduction")
+EDRD_MODEL_KEYS = ("net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty", "buffer_size")
 EDRD_CALLBACK_KEYS = ("n_updates", "batch_size", "train_every")
-# The ``bc:`` block: behaviour-cloning warm start (see edrd_sb3.sb3.behavior_cloning.behavior_clone).
-BC_DEFAULTS: Dict[str, Any] = {"batch_size": 256, "learning_rate": 1e-3, "val_fraction": 0.1}
+
+
+def _defaults(function: Callable, keys: Iterable[str]) -> Dict[str, Any]:
+    params = inspect.signature(function).parameters
+    return {key: list(params[key].default) if isinstance(params[key].default, tuple) else params[key].default for key in keys}
+
+
+EDRD_DEFAULTS: Dict[str, Any] = {
+    **_defaults(EDRDRewardWrapper.__init__, EDRD_WRAPPER_KEYS),
+    **_defaults(DiscriminatorSet.__init__, EDRD_MODEL_KEYS[:-1]),
+    **_defaults(EDRDRewardModel.__init__, EDRD_MODEL_KEYS[-1:]),
+    **_defaults(EDRDCallback.__init__, EDRD_CALLBACK_KEYS),
+}
+# The ``bc:`` block: behaviour-cloning warm start (defaults of edrd_sb3.sb3.behavior_cloning.behavior_clone).
+BC_DEFAULTS: Dict[str, Any] = _defaults(behavior_clone, ("batch_size", "learning_rate", "val_fraction"))
+# Zoo-only keys that an entry may leave out: no warm start, no critic-only warm-up.
+ZOO_KEY_DEFAULTS: Dict[str, Any] = {"bc_epochs": 0, "vf_warmup_steps": 0}
 NORMALIZE_KEYS = ("norm_obs", "norm_reward", "clip_obs", "clip_reward", "gamma", "epsilon")
 # Constructor arguments set by train.py itself, never from the zoo.
 RESERVED_ALGO_ARGS = ("self", "policy", "env", "verbose", "seed", "device", "tensorboard_log", "_init_setup_model")
@@ -217,7 +222,12 @@ def load_hyperparams(
         hyperparams = merge(hyperparams, env_entry(read_yaml(conf_file), env, conf_file, algo))
     if overrides:
         hyperparams = merge(hyperparams, overrides)
-    hyperparams["edrd"] = {**EDRD_DEFAULTS, **(hyperparams.get("edrd") or {})}
+    for key, value in ZOO_KEY_DEFAULTS.items():
+        hyperparams.setdefault(key, value)
+    edrd = dict(hyperparams.get("edrd") or {})
+    if "team_reward" in edrd:  # the key's name in config.yml files written before it was renamed
+        edrd.setdefault("team_reduction", edrd.pop("team_reward"))
+    hyperparams["edrd"] = {**EDRD_DEFAULTS, **edrd}
     hyperparams["bc"] = {**BC_DEFAULTS, **(hyperparams.get("bc") or {})}
     validate(algo, hyperparams)
     return hyperparams
@@ -331,12 +341,12 @@ def normalize_kwargs(hyperparams: Mapping[str, Any]) -> Optional[Dict[str, Any]]
 
 
 def split_edrd(hyperparams: Mapping[str, Any]) -> Tuple[Dict[str, Any], Dict[str, Any], Dict[str, Any]]:
-    """The ``edrd`` block split into (wrapper kwargs incl. ``mode``, discriminator kwargs, callback kwargs)."""
+    """The ``edrd`` block split into (wrapper kwargs incl. ``mode``, reward-model kwargs, callback kwargs)."""
     block = {**EDRD_DEFAULTS, **(hyperparams.get("edrd") or {})}
-    wrapper = {k: block[k] for k in ("mode",) + EDRD_WRAPPER_KEYS}
-    discriminator = {k: block[k] for k in EDRD_DISCRIMINATOR_KEYS}
+    wrapper = {k: block[k] for k in EDRD_WRAPPER_KEYS}
+    reward_model = {k: block[k] for k in EDRD_MODEL_KEYS}
     callback = {k: block[k] for k in EDRD_CALLBACK_KEYS}
-    return wrapper, discriminator, callback
+    return wrapper, reward_model, callback
 
 
 def dump_yaml(data: Mapping[str, Any]) -> str:

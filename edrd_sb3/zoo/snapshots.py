@@ -25,13 +25,14 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.core.atomic import atomic_path
-from edrd_sb3.core.discriminator import Discriminator
+from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.zoo.runs import RunPaths
 
 
 @dataclass(frozen=True)
 class Snapshot:
-    """The files of one consistent snapshot (``vecnormalize`` is ``None`` without normalisation)."""
+    """The files of one consistent snapshot (``vecnormalize`` is ``None`` without normalisation; the
+    discriminator file is absent in reward modes that use none)."""
 
     model: str
     discriminator: str
@@ -53,10 +54,11 @@ def run_snapshot(paths: RunPaths, model_path: str, normalized: bool) -> Snapshot
 
 
 def save_snapshot(
-    snapshot: Snapshot, model: BaseAlgorithm, discriminator: Discriminator, vec_normalize: Optional[VecNormalize]
+    snapshot: Snapshot, model: BaseAlgorithm, reward_model: Optional[EDRDRewardModel], vec_normalize: Optional[VecNormalize]
 ) -> None:
-    """Write the three files atomically, the model last (its presence marks a complete snapshot)."""
-    discriminator.save(snapshot.discriminator)
+    """Write the files atomically, the model last (its presence marks a complete snapshot)."""
+    if reward_model is not None:
+        reward_model.save(snapshot.discriminator)
     if vec_normalize is not None:
         if snapshot.vecnormalize is None:
             raise ValueError("The model trains behind a VecNormalize but the snapshot has no file for it.")
@@ -144,10 +146,6 @@ def resume_point(path: str) -> ResumePoint:
         if os.path.abspath(model_path) == os.path.abspath(run.best_model):
             own = "discriminator" if snapshot.vecnormalize == run.best_vecnormalize else "discriminator/VecNormalize"
             note = f"best_model.zip has no {own} of its own: using the run's latest."
-    if not os.path.isfile(snapshot.discriminator):
-        raise FileNotFoundError(
-            f"{model_path!r} has no matching discriminator ({snapshot.discriminator}); continue from a run folder instead."
-        )
     return ResumePoint(run, snapshot, steps, note)
 
 
@@ -234,14 +232,14 @@ class SnapshotCallback(BaseCallback):
 
     :param save_freq: in model timesteps (agent-slot steps, ``model.num_timesteps``); 0 or less: never
     :param paths: the run folder
-    :param discriminator: the discriminator of the model's EDRD wrapper
+    :param reward_model: the reward model of the model's EDRD wrapper (``None`` when it has none)
     """
 
-    def __init__(self, save_freq: int, paths: RunPaths, discriminator: Discriminator, verbose: int = 0):
+    def __init__(self, save_freq: int, paths: RunPaths, reward_model: Optional[EDRDRewardModel], verbose: int = 0):
         super().__init__(verbose)
         self.save_freq = int(save_freq)
         self.paths = paths
-        self.discriminator = discriminator
+        self.reward_model = reward_model
         self.last_save = 0
 
     def _init_callback(self) -> None:
@@ -252,7 +250,7 @@ class SnapshotCallback(BaseCallback):
             self.last_save = self.num_timesteps
             vec_normalize = self.model.get_vec_normalize_env()
             snapshot = checkpoint_snapshot(self.paths, self.num_timesteps, vec_normalize is not None)
-            save_snapshot(snapshot, self.model, self.discriminator, vec_normalize)
+            save_snapshot(snapshot, self.model, self.reward_model, vec_normalize)
             if self.verbose >= 1:
                 print(f"Saved checkpoint {snapshot.model}")
         return True

@@ -1,0 +1,179 @@
+"""``EDRDRewardModel``: the one owner of the discriminators, the expert pairs and the agents' pairs.
+
+The reward wrapper only queries it (:meth:`~EDRDRewardModel.score`, :meth:`~EDRDRewardModel.record`),
+the callback trains it (:meth:`~EDRDRewardModel.train`), snapshots save and load it. Nothing else
+touches the networks, their optimiser or the pair buffer.
+"""
+
+from collections import defaultdict
+from typing import Any, Dict, List, Mapping, Optional, Sequence
+
+import numpy as np
+from gymnasium import spaces
+
+from edrd_sb3.core.decomposition import share_entropy
+from edrd_sb3.core.discriminator import DiscriminatorSet
+from edrd_sb3.core.layout import TeamLayout
+from edrd_sb3.core.pair_buffer import PairBuffer
+
+
+class EDRDRewardModel:
+    """
+    Discriminators (one per agent type) with the expert pairs they are trained against and a
+    buffer of the agents' recent pairs.
+
+    :param discriminators: the networks and their optimiser
+    :param expert_pairs: for each agent type (index = type id), ``{"obs", "actions"}`` of the expert
+    :param layout: slot layout of the VecEnv being scored
+    :param buffer_size: how many recent agent (obs, action) pairs are kept for training
+    :param seed: seed of the minibatch sampling
+    """
+
+    def __init__(
+        self,
+        discriminators: DiscriminatorSet,
+        expert_pairs: Sequence[Mapping[str, np.ndarray]],
+        layout: TeamLayout,
+        buffer_size: int = 200_000,
+        seed: Optional[int] = None,
+    ):
+        if len(expert_pairs) != len(layout.type_names) or discriminators.n_types != len(layout.type_names):
+            raise ValueError(
+                f"The layout has {len(layout.type_names)} agent types {layout.type_names}, but got expert pairs for "
+                f"{len(expert_pairs)} and {discriminators.n_types} discriminators."
+            )
+        self.discriminators = discriminators
+        self.expert_pairs = [dict(pairs) for pairs in expert_pairs]
+        self.layout = layout
+        space = discriminators.action_space
+        act_dtype = np.dtype(np.int64) if space.dtype is not None and space.dtype.kind in "iu" else np.dtype(np.float32)
+        self.pairs = PairBuffer(buffer_size, discriminators.observation_space.shape, space.shape, act_dtype)
+        self.rng = np.random.default_rng(seed)
+        self._entropy_sum = 0.0
+        self._entropy_count = 0
+
+    @classmethod
+    def from_demonstrations(
+        cls,
+        demonstrations: Any,
+        layout: TeamLayout,
+        observation_space: spaces.Box,
+        action_space: spaces.Space,
+        seed: Optional[int] = None,
+        buffer_size: Optional[int] = None,
+        **discriminator_kwargs: Any,
+    ) -> "EDRDRewardModel":
+        """
+        Build the model from demonstrations (anything with ``pairs_of_agents(agent_indices)``, e.g.
+        :class:`~edrd_sb3.data.demonstrations.Demonstrations`, already checked against the env).
+
+        :param demonstrations: the expert's joint steps
+        :param layout: slot layout of the VecEnv to score
+        :param observation_space: per-agent observation space
+        :param action_space: per-agent action space
+        :param seed: seed of the initial weights and of the minibatch sampling
+        :param buffer_size: agent pairs kept (``None``: the default of :class:`EDRDRewardModel`)
+        :param discriminator_kwargs: keyword arguments of :class:`DiscriminatorSet`
+        """
+        expert_pairs = [
+            demonstrations.pairs_of_agents(np.flatnonzero(layout.agent_type_ids == t).tolist())
+            for t in range(len(layout.type_names))
+        ]
+        discriminators = DiscriminatorSet(
+            observation_space,
+            action_space,
+            [p["obs"] for p in expert_pairs],
+            [p["actions"] for p in expert_pairs],
+            seed=seed,
+            **discriminator_kwargs,
+        )
+        extra = {} if buffer_size is None else {"buffer_size": buffer_size}
+        return cls(discriminators, expert_pairs, layout, seed=seed, **extra)
+
+    # -- queried by the reward wrapper -------------------------------------------------------------
+    def score(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        """D (probability of being the expert) of every slot's (obs, action), shape ``(num_envs,)``."""
+        if not np.isfinite(obs).all():
+            raise ValueError("The env returned NaN/inf observations; the discriminator cannot score them. Fix the env.")
+        d = self.discriminators.predict_proba(obs, actions, self.layout.slot_type_ids)
+        if not np.isfinite(d).all():
+            raise FloatingPointError(
+                "The discriminator produced NaN/inf scores (its weights diverged): lower its learning rate "
+                "or reload a saved discriminator."
+            )
+        return d
+
+    def record(self, obs: np.ndarray, actions: np.ndarray, keep: Optional[np.ndarray] = None) -> None:
+        """Store the slots' pairs for the next :meth:`train` (``keep``: per-slot mask, e.g. living agents)."""
+        type_ids = self.layout.slot_type_ids
+        if keep is not None:
+            keep = np.asarray(keep, dtype=bool).reshape(-1)
+            obs, actions, type_ids = obs[keep], actions[keep], type_ids[keep]
+        if len(obs):
+            self.pairs.add(obs, actions, type_ids)
+
+    def record_shares(self, shares: np.ndarray) -> None:
+        """Accumulate the entropy of the teams' shares ``(n_teams, n_agents)`` for logging."""
+        self._entropy_sum += float(share_entropy(shares).sum())
+        self._entropy_count += len(shares)
+
+    def pop_share_entropy(self) -> Optional[float]:
+        """Mean entropy of the teams' shares since the last call (``None`` if nothing was split)."""
+        if self._entropy_count == 0:
+            return None
+        mean = self._entropy_sum / self._entropy_count
+        self._entropy_sum, self._entropy_count = 0.0, 0
+        return mean
+
+    # -- trained by the callback -------------------------------------------------------------------
+    def train(self, n_updates: int, batch_size: int) -> Dict[str, float]:
+        """
+        ``n_updates`` minibatch steps per agent type on the stored pairs (label 0) against expert
+        pairs (label 1); then clear the stored pairs. Returns the mean metrics (``<name>/<type>``
+        per type too when agents are heterogeneous).
+        """
+        per_type: List[Dict[str, Any]] = []
+        for type_id, type_name in enumerate(self.layout.type_names):
+            agent_rows = self.pairs.rows_of_type(type_id)
+            if len(agent_rows) == 0:
+                continue
+            expert = self.expert_pairs[type_id]
+            sums: Dict[str, float] = defaultdict(float)
+            for _ in range(n_updates):
+                a_idx = self.rng.choice(agent_rows, size=min(batch_size, len(agent_rows)), replace=False)
+                e_idx = self.rng.integers(0, len(expert["obs"]), size=batch_size)
+                batch = self.pairs.get(a_idx)
+                step = self.discriminators.train_step(
+                    type_id, batch["obs"], batch["actions"], expert["obs"][e_idx], expert["actions"][e_idx]
+                )
+                for key, value in step.items():
+                    sums[key] += value / n_updates
+            if sums:
+                per_type.append({**sums, "_type": type_name})
+        self.pairs.clear()
+        return _merge_type_metrics(per_type)
+
+    def set_learning_rate(self, learning_rate: float) -> None:
+        self.discriminators.set_learning_rate(learning_rate)
+
+    # -- persistence -------------------------------------------------------------------------------
+    def save(self, path: str) -> None:
+        """Save networks, optimiser, normalisation and the sampling RNG atomically."""
+        self.discriminators.save(path, extra={"rng": self.rng.bit_generator.state})
+
+    def load(self, path: str) -> None:
+        """Restore a state written by :meth:`save` (files without an RNG state keep the current one)."""
+        extra = self.discriminators.load(path)
+        if "rng" in extra:
+            self.rng.bit_generator.state = extra["rng"]
+
+
+def _merge_type_metrics(per_type: List[Dict[str, Any]]) -> Dict[str, float]:
+    if not per_type:
+        return {}
+    keys = [k for k in per_type[0] if k != "_type"]
+    merged = {k: float(np.mean([m[k] for m in per_type])) for k in keys}
+    if len(per_type) > 1:
+        for m in per_type:
+            merged.update({f"{k}/{m['_type']}": float(m[k]) for k in keys})
+    return merged

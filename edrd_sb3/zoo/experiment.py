@@ -1,0 +1,349 @@
+"""``ExperimentManager``: everything ``python -m edrd_sb3.train`` does, as steps (rl-zoo3's pattern).
+
+1. :meth:`~ExperimentManager.setup`: resolve the hyperparameters, get the demonstrations, build
+   make_vec_env -> EDRDRewardWrapper (with its reward model) -> VecNormalize and the model. All of
+   it is checked *before* the run folder exists, so a rejected start leaves nothing behind; then
+   the run folder is created and ``command.txt``, ``args.yml``, ``config.yml``, ``demos.npz`` written.
+2. :meth:`~ExperimentManager.learn`: optional behaviour-cloning warm start, then ``model.learn``
+   with the EDRD, critic warm-up, snapshot, evaluation and stop-request callbacks; on a stop
+   request or Ctrl-C a consistent snapshot is saved (the reward model saved once, by its owner).
+3. :meth:`~ExperimentManager.finish`: the final evaluation on held-out episodes and the summary.
+"""
+
+import argparse
+import os
+import shlex
+import sys
+import time
+from typing import Any, Dict, Optional, Sequence
+
+import numpy as np
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.callbacks import CallbackList
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+
+from edrd_sb3.core.atomic import atomic_write_text
+from edrd_sb3.core.reward_model import EDRDRewardModel
+from edrd_sb3.data.demonstrations import Demonstrations, load_demonstrations, save_demonstrations
+from edrd_sb3.data.recorder import collect_demonstrations
+from edrd_sb3.envs.registry import get_env_spec, list_envs
+from edrd_sb3.sb3.behavior_cloning import BCResult, CriticWarmupCallback, behavior_clone
+from edrd_sb3.sb3.callbacks import EDRDCallback
+from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper, build_reward_model, uses_discriminator
+from edrd_sb3.sb3.team_evaluation import EVAL_SEED_OFFSET, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy
+from edrd_sb3.sb3.vec_env import TeamVecMonitor, find_wrapper, make_vec_env
+from edrd_sb3.zoo import hyperparams as hp
+from edrd_sb3.zoo.runs import RunPaths, new_run
+from edrd_sb3.zoo.snapshots import (
+    ResumePoint,
+    SnapshotCallback,
+    StopOnRequestCallback,
+    StopRequest,
+    resume_point,
+    run_snapshot,
+    save_snapshot,
+)
+
+
+def _read_yaml_or_empty(path: str) -> Dict[str, Any]:
+    return hp.read_yaml(path) if os.path.isfile(path) else {}
+
+
+def resolve_hyperparams(args: argparse.Namespace, resume: Optional[ResumePoint]) -> Dict[str, Any]:
+    """Fill ``args.algo``/``args.env`` (from the run being continued, if any) and return the hyperparameters."""
+    base = None
+    if resume is not None:
+        saved = _read_yaml_or_empty(resume.run.args)
+        for name in ("algo", "env"):
+            given, stored = getattr(args, name), saved.get(name)
+            if given is not None and stored is not None:
+                if (hp.canonical_algo(given) if name == "algo" else given) != stored:
+                    raise hp.HyperparameterError(
+                        f"--{name} {given} does not match the run being continued ({stored}); leave --{name} out."
+                    )
+            setattr(args, name, given if given is not None else stored)
+        if not args.env_kwargs and saved.get("env_kwargs_items"):
+            args.env_kwargs = list(saved["env_kwargs_items"])
+        base = _read_yaml_or_empty(resume.run.config) or None
+    if args.algo is None:
+        args.algo = "ppo"
+    if args.env is None:
+        raise hp.HyperparameterError(f"Pass --env (one of {', '.join(list_envs())}) or -i <run folder>.")
+    args.algo = hp.canonical_algo(args.algo)
+    get_env_spec(args.env)  # an unknown name fails here, with the known names
+    overrides = hp.parse_overrides(args.hyperparams)
+    if args.env_kwargs:
+        overrides = hp.merge(overrides, {"env_kwargs": hp.parse_overrides(args.env_kwargs)})
+    for key, value in (("n_timesteps", args.n_timesteps), ("n_envs", args.n_envs), ("bc_epochs", args.bc_epochs)):
+        if value is not None:
+            overrides[key] = value
+    if args.reward is not None:
+        overrides = hp.merge(overrides, {"edrd": {"mode": args.reward}})
+    return hp.load_hyperparams(args.algo, args.env, args.conf_file, overrides, base=base)
+
+
+class ExperimentManager:
+    """
+    One training run of the CLI.
+
+    :param args: the parsed command line of ``python -m edrd_sb3.train``
+    :param argv: the raw arguments (written to ``command.txt``)
+    """
+
+    def __init__(self, args: argparse.Namespace, argv: Sequence[str]):
+        self.args = args
+        self.argv = list(argv)
+        self.resume: Optional[ResumePoint] = None
+        self.hyperparams: Dict[str, Any] = {}
+        self.paths: Optional[RunPaths] = None
+        self.demonstrations: Optional[Demonstrations] = None
+        self.demo_source = ""
+        self.venv: Optional[VecEnv] = None
+        self.wrapper: Optional[EDRDRewardWrapper] = None
+        self.reward_model: Optional[EDRDRewardModel] = None
+        self.model: Optional[BaseAlgorithm] = None
+        self.bc_result: Optional[BCResult] = None
+        self.summary: Dict[str, Any] = {}
+
+    @property
+    def n_timesteps(self) -> int:
+        return int(self.hyperparams["n_timesteps"])
+
+    @property
+    def env_kwargs(self) -> Dict[str, Any]:
+        return self.hyperparams.get("env_kwargs") or {}
+
+    @property
+    def vec_normalize(self) -> Optional[VecNormalize]:
+        return self.venv if isinstance(self.venv, VecNormalize) else None
+
+    # -- 1. setup ------------------------------------------------------------------------------------
+    def setup(self) -> None:
+        """Resolve, build and check everything; only then create the run folder and its files."""
+        args = self.args
+        self.resume = resume_point(args.trained_agent) if args.trained_agent else None
+        self.hyperparams = resolve_hyperparams(args, self.resume)
+        edrd = self.hyperparams["edrd"]
+        needs_demos = uses_discriminator(edrd["mode"], edrd["bonus_coef"]) or self.hyperparams["bc_epochs"] > 0
+        self.demonstrations = self._get_demonstrations() if needs_demos or args.demos else None
+        self.venv = self._make_training_env()
+        self.model = self._make_model()
+        if self.resume is not None and self.reward_model is not None:
+            if not os.path.isfile(self.resume.snapshot.discriminator):
+                raise FileNotFoundError(
+                    f"{self.resume.snapshot.model!r} has no matching discriminator ({self.resume.snapshot.discriminator}); "
+                    "continue from a run folder instead."
+                )
+            self.reward_model.load(self.resume.snapshot.discriminator)
+
+        self.paths = new_run(args.log_folder, args.algo, args.env)
+        print(f"Run folder: {self.paths.root}")
+        self._write_run_files()
+        monitor = find_wrapper(self.venv, TeamVecMonitor)
+        assert monitor is not None
+        monitor.open_log(self.paths.monitor)
+        if self.demonstrations is not None:
+            save_demonstrations(self.paths.demonstrations, self.demonstrations)
+            returns = self.demonstrations.meta.get("episode_returns")
+            quality = f", expert team return {np.mean(returns):.2f}" if returns else ""
+            print(
+                f"Demonstrations: {len(self.demonstrations)} joint steps ({self.demo_source}{quality}) "
+                f"-> {self.paths.demonstrations}"
+            )
+        if self.resume is not None:
+            print(f"Continuing {self.resume.snapshot.model} at {self.resume.num_timesteps} of {self.n_timesteps} timesteps.")
+            if self.resume.note:
+                print(f"Note: {self.resume.note}")
+
+    def _get_demonstrations(self) -> Demonstrations:
+        """``--demos``, else the continued run's, else freshly collected with the env's expert."""
+        args, resume = self.args, self.resume
+        if args.demos is not None:
+            self.demo_source = args.demos
+            return load_demonstrations(args.demos, env=None)
+        if resume is not None and os.path.isfile(resume.run.demonstrations):
+            self.demo_source = resume.run.demonstrations
+            return load_demonstrations(resume.run.demonstrations)
+        n_demos = int(self.hyperparams["n_demos"])
+        self.demo_source = f"{n_demos} steps collected with the built-in expert"
+        return collect_demonstrations(args.env, n_demos, env_kwargs=self.env_kwargs, seed=args.seed, progress=args.progress)
+
+    def _make_training_env(self) -> VecEnv:
+        """make_vec_env -> EDRDRewardWrapper -> VecNormalize (restored when continuing a run)."""
+        args, hyperparams = self.args, self.hyperparams
+        wrapper_kwargs, model_kwargs, _ = hp.split_edrd(hyperparams)
+        venv, layout = make_vec_env(
+            args.env,
+            n_envs=int(hyperparams["n_envs"]),
+            seed=args.seed,
+            env_kwargs=self.env_kwargs,
+            num_cpus=args.num_cpus,
+            team_reduction=wrapper_kwargs["team_reduction"],
+        )
+        if uses_discriminator(wrapper_kwargs["mode"], wrapper_kwargs["bonus_coef"]):
+            self.reward_model = build_reward_model(venv, self.demonstrations, layout, seed=args.seed, device="cpu", **model_kwargs)
+        self.wrapper = EDRDRewardWrapper(venv, layout=layout, reward_model=self.reward_model, **wrapper_kwargs)
+        norm_kwargs = hp.normalize_kwargs(hyperparams)
+        if norm_kwargs is None:
+            return self.wrapper
+        if self.resume is not None and self.resume.snapshot.vecnormalize is not None:
+            vec_normalize = VecNormalize.load(self.resume.snapshot.vecnormalize, self.wrapper)
+            vec_normalize.training = True
+            return vec_normalize
+        return VecNormalize(self.wrapper, **norm_kwargs)
+
+    def _make_model(self) -> BaseAlgorithm:
+        args, hyperparams = self.args, self.hyperparams
+        algo = hp.algo_class(args.algo)
+        common = dict(device=args.device, tensorboard_log=args.tensorboard_log, verbose=args.verbose)
+        if self.resume is not None:
+            model = algo.load(self.resume.snapshot.model, env=self.venv, **common)
+            model.set_random_seed(args.seed + model.num_timesteps)
+            return model
+        kwargs = hp.algo_kwargs(args.algo, hyperparams)
+        return algo(hyperparams.get("policy", "MlpPolicy"), self.venv, seed=args.seed, **kwargs, **common)
+
+    def _write_run_files(self) -> None:
+        """``command.txt``, ``args.yml`` and ``config.yml``, atomically. A continued run records the run
+        folder it continues (``continues_run``), so ``plot`` can show the two as one curve."""
+        paths, args = self.paths, self.args
+        assert paths is not None
+        command = " ".join(shlex.quote(a) for a in [sys.executable, "-m", "edrd_sb3.train", *self.argv])
+        atomic_write_text(paths.command, command + "\n")
+        saved_args = dict(vars(args))
+        saved_args["env_kwargs_items"] = list(args.env_kwargs)
+        saved_args["continues_run"] = None if self.resume is None else os.path.abspath(self.resume.run.root)
+        atomic_write_text(paths.args, hp.dump_yaml(saved_args))
+        atomic_write_text(paths.config, hp.dump_yaml(self.hyperparams))
+
+    # -- 2. learn ------------------------------------------------------------------------------------
+    def learn(self) -> None:
+        """Warm start (fresh runs only), then train until ``n_timesteps`` or a stop request."""
+        args, hyperparams, model, paths = self.args, self.hyperparams, self.model, self.paths
+        assert model is not None and paths is not None
+        bc_epochs = int(hyperparams["bc_epochs"])
+        if bc_epochs > 0 and self.resume is None:
+            assert self.demonstrations is not None
+            bc = hyperparams["bc"]
+            start = time.time()
+            self.bc_result = behavior_clone(
+                model,
+                self.demonstrations,
+                bc_epochs,
+                batch_size=int(bc["batch_size"]),
+                learning_rate=float(bc["learning_rate"]),
+                val_fraction=float(bc["val_fraction"]),
+                vec_normalize=self.vec_normalize,
+                seed=args.seed,
+            )
+            print(self.bc_result.summary() + f" [{time.time() - start:.1f} s]")
+
+        done_before = model.num_timesteps
+        _, _, callback_kwargs = hp.split_edrd(hyperparams)
+        self.edrd_callback = EDRDCallback(**callback_kwargs)
+        self.eval_callback = TeamEvalCallback(
+            args.env,
+            env_kwargs=self.env_kwargs,
+            n_eval_episodes=args.eval_episodes,
+            eval_freq=args.eval_freq,
+            log_path=paths.root,
+            best_model_save_path=paths.root,
+            seed=args.seed + EVAL_SEED_OFFSET,
+            verbose=args.verbose,
+        )
+        if self.resume is not None and os.path.isfile(self.resume.run.evaluations):
+            self.eval_callback.carry_history(self.resume.run.evaluations, self.resume.num_timesteps)
+        stop = StopRequest()
+        stopper = StopOnRequestCallback(stop)
+        callbacks = CallbackList(
+            [
+                self.edrd_callback,
+                CriticWarmupCallback(int(hyperparams["vf_warmup_steps"]), verbose=args.verbose),
+                SnapshotCallback(args.save_freq, paths, self.reward_model, verbose=args.verbose),
+                self.eval_callback,
+                stopper,
+            ]
+        )
+        remaining = self.n_timesteps - done_before
+        self.interrupted: Optional[str] = None
+        start = time.time()
+        with stop:
+            try:
+                if remaining > 0:
+                    model.learn(
+                        remaining,
+                        callback=callbacks,
+                        reset_num_timesteps=self.resume is None,
+                        progress_bar=args.progress,
+                        tb_log_name=f"{args.env}_{os.path.basename(paths.root).rpartition('_')[2]}",
+                    )
+                else:
+                    print(f"The model already has {done_before} >= n_timesteps={self.n_timesteps} timesteps; nothing to train.")
+            except KeyboardInterrupt:
+                self.interrupted = "KeyboardInterrupt"
+                discarded = stopper.discard_partial_rollout()
+                if discarded:
+                    print(f"Discarded the {discarded} timesteps of the unfinished rollout (never trained on).")
+            if stop.requested is not None and self.interrupted is None and model.num_timesteps < self.n_timesteps:
+                self.interrupted = stop.requested
+            # Still inside `with stop`: a SIGTERM now only repeats the request, and the atomic writes never
+            # leave half a file even if a second Ctrl-C cuts the save short.
+            self.wall_time = time.time() - start
+            self.model_path = paths.interrupted_model if self.interrupted else paths.final_model
+            snapshot = run_snapshot(paths, self.model_path, self.vec_normalize is not None)
+            save_snapshot(snapshot, model, self.reward_model, self.vec_normalize)
+        self.venv.close()
+        self.done_before = done_before
+
+    # -- 3. finish -----------------------------------------------------------------------------------
+    def finish(self) -> Dict[str, Any]:
+        """Evaluate the final model on held-out episodes (unless interrupted); return the summary."""
+        args, model, paths = self.args, self.model, self.paths
+        assert model is not None and paths is not None
+        summary: Dict[str, Any] = {
+            "run_folder": paths.root,
+            "model": self.model_path,
+            "algo": args.algo,
+            "env": args.env,
+            "reward": self.hyperparams["edrd"]["mode"],
+            "num_timesteps": int(model.num_timesteps),
+            "n_timesteps": self.n_timesteps,
+            "wall_time_s": round(self.wall_time, 1),
+            "timesteps_per_s": round((model.num_timesteps - self.done_before) / max(self.wall_time, 1e-9), 1),
+            "interrupted": self.interrupted,
+            "best_mean_team_return": (
+                None if not np.isfinite(self.eval_callback.best_mean_reward) else self.eval_callback.best_mean_reward
+            ),
+        }
+        if self.bc_result is not None:
+            summary["bc_val_accuracy"] = self.bc_result.val_accuracy
+        summary.update({f"discriminator_{k}": v for k, v in self.edrd_callback.last_metrics.items()})
+        if self.interrupted:
+            saved = [self.model_path]
+            saved += [paths.discriminator] if self.reward_model is not None else []
+            saved += [paths.vecnormalize] if self.vec_normalize is not None else []
+            print(
+                f"\nInterrupted ({self.interrupted}) at {model.num_timesteps}/{self.n_timesteps} timesteps. "
+                f"Saved {', '.join(saved)}.\nContinue with: python -m edrd_sb3.train -i {paths.root}"
+            )
+        elif args.final_eval_episodes > 0:
+            results = evaluate_team_policy(
+                model,
+                args.env,
+                n_episodes=args.final_eval_episodes,
+                env_kwargs=self.env_kwargs,
+                seed=args.seed + TEST_SEED_OFFSET,
+                vecnormalize=self.vec_normalize,
+            )
+            returns = results["team_return"]
+            summary["final_mean_team_return"] = float(returns.mean())
+            summary["final_std_team_return"] = float(returns.std())
+            summary["final_eval_episodes"] = len(returns)
+        self.summary = summary
+        return summary
+
+    def run(self) -> Dict[str, Any]:
+        """:meth:`setup`, :meth:`learn`, :meth:`finish`."""
+        self.setup()
+        self.learn()
+        return self.finish()
