@@ -13,6 +13,8 @@ held-out episodes of both:
 
 ``--run`` is a train run folder (its final model and ``vecnormalize.pkl``; the policy acts
 stochastically, as during training) or ``random`` (uniform random actions, the control). ``--updates`` matches about 600 rollouts of the zoo's 5 updates.
+
+Results: docs/results.md#discriminator-separation
 """
 
 import argparse

@@ -4,6 +4,8 @@ Per-agent episode returns of the scripted MPE experts against uniform random act
     python benchmarks/experts.py --episodes 200
 
 Episode ``i`` is seeded with ``i`` (env and random actions alike), so the numbers are reproducible.
+
+Results: docs/results.md#experts-vs-random
 """
 
 import argparse

@@ -10,6 +10,8 @@ Usage::
 "Joint step" = one ``env.step`` moving all three agents; random actions end episodes within a few
 steps (a border or an agent is hit), so resets are counted in. The pool maps are generated first
 (timed separately) so the step rate is the steady state of a long training run.
+
+Results: docs/results.md#formation-env-speed-and-ecbs-timing
 """
 
 import argparse

@@ -11,37 +11,7 @@ Two parts, run one at a time (the machine has 2 shared cores):
     other and prints a table of the final deterministic evaluation. A variant is
     ``name:arg1,arg2,...`` (extra train arguments, comma separated).
 
-Measured (seed 0, final model, 100 deterministic episodes from seed 10000, per-agent return on
-spread; scripted expert -14.5, random -53):
-
-- BC only, 1000 demos: 0 epochs -66.3, 50 -38.0, 200 -33.2, 500 -31.4.
-- 1M steps after BC 500: team -30.5, EDRD -30.5, EDRD + bonus 0.3 + 20 disc. updates -31.3,
-  lr 1e-4 / ent 0: team -31.9, EDRD with a sharp BCE discriminator (40 updates, lr 1e-3) -32.1.
-- 5M steps, BC 500 (the zoo default until BC was switched off): EDRD -30.6 (grad_penalty 0),
-  -24.6 (grad_penalty 10), team -25.6.
-- 5M steps, no BC (the zoo default now; ``python -m edrd_sb3.train --algo ppo --env spread --seed S
-  [--reward team]``): EDRD seed 0 -22.8, seed 1 -21.8; team seed 0 -48.4, seed 1 -35.7.
-
-2M steps, seeds 0 and 1 (``compare -n 2000000 --seed S --variant ...``; about 7 min per run):
-
-================================  ==============  ==============
-variant                           seed 0          seed 1
-================================  ==============  ==============
-team (BC 500)                     -27.87          -30.64
-EDRD, grad_penalty 10 (default)   -28.51          -30.36
-EDRD, grad_penalty 1              -27.92          -29.57
-EDRD, grad_penalty 0.1            -29.53          -31.64
-team + vf_warmup_steps 100000     -28.00          -30.52
-EDRD + vf_warmup_steps 100000     -27.83          -30.02
-team, --bc-epochs 0               -41.77          -58.41
-EDRD, --bc-epochs 0               -31.99          -50.16
-================================  ==============  ==============
-
-With the BC warm start every variant ties (within ~1). Without it EDRD is 8-10 ahead on both
-seeds: ``benchmarks/discriminator_separation.py`` shows why. Against the team-trained policy from
-scratch the discriminator separates well (AUC 0.91, blame shares vary by +-0.09 within a team);
-against a BC policy or anything trained after BC it is blind (AUC 0.50-0.53), so the shares are
-uniform and EDRD is the team reward. BC and EDRD bring the same expert knowledge, once.
+Results: docs/results.md#spread (tables, commands, commits).
 """
 
 import argparse

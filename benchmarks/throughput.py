@@ -7,6 +7,8 @@ Both models see the same VecEnv chain (make_vec_env -> EDRDRewardWrapper -> algo
 uses ``mode="team"`` (the wrapper passes rewards through, the callback trains nothing). Chunks of
 ``--chunk`` timesteps alternate between the two models so machine noise hits both alike; the
 ratio of median steps/s is what to read (absolute numbers drift on shared machines).
+
+Results: docs/results.md#throughput
 """
 
 import argparse

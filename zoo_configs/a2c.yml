@@ -1,4 +1,5 @@
-# A2C with one shared policy; same conventions as ppo.yml.
+# A2C with one shared policy; same conventions as ppo.yml (bc_epochs, vf_warmup_steps and edrd: use
+# the code defaults, see docs/results.md#defaults-and-the-measurements-behind-them).
 default:
   policy: MlpPolicy
   n_envs: 16
@@ -13,16 +14,6 @@ default:
   normalize: {norm_obs: true, norm_reward: true}
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh}
   n_demos: 1000
-  bc_epochs: 0
-  edrd:
-    mode: edrd
-    sign_aware: true
-    bonus_coef: 0.0
-    n_updates: 5
-    batch_size: 256
-    net_arch: [64, 64]
-    learning_rate: 3.0e-4
-    loss: least_squares
 
 spread:
   n_timesteps: 2000000

@@ -1,6 +1,6 @@
 # sb3-contrib RecurrentPPO (LSTM) with one shared policy. The paper's network (appendix Tables 5-7)
 # is one recurrent layer of 64 units between 64-unit fc layers; sb3-contrib only has LSTMs, so
-# lstm_hidden_size is 64. About 3.6x slower than PPO on CPU (DESIGN.md section 6).
+# lstm_hidden_size is 64. Slower than PPO on CPU (measured: docs/results.md#throughput).
 default:
   policy: MlpLstmPolicy
   n_envs: 16
@@ -18,16 +18,6 @@ default:
   normalize: {norm_obs: true, norm_reward: true}
   policy_kwargs: {net_arch: [64], lstm_hidden_size: 64, n_lstm_layers: 1, activation_fn: tanh, enable_critic_lstm: true}
   n_demos: 1000
-  bc_epochs: 0
-  edrd:
-    mode: edrd
-    sign_aware: true
-    bonus_coef: 0.0
-    n_updates: 5
-    batch_size: 256
-    net_arch: [64, 64]
-    learning_rate: 3.0e-4
-    loss: least_squares
 
 spread:
   n_timesteps: 2000000
