@@ -28,7 +28,7 @@ from scipy.stats import rankdata
 
 from edrd_sb3 import collect_demonstrations
 from edrd_sb3.core.decomposition import blame_scores, normalize_weights
-from edrd_sb3.core.discriminator import Discriminator
+from edrd_sb3.core.discriminator import DiscriminatorSet
 from edrd_sb3.envs import make_parallel_env
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 from edrd_sb3.core.layout import TeamLayout
@@ -48,9 +48,9 @@ def measure(args: argparse.Namespace, grad_penalty: float, data: Dict[str, Dict[
     train_e, train_a, test_e, test_a = data["expert"], data["policy"], data["expert_test"], data["policy_test"]
     n_types = len(layout.type_names)
     by_type = [np.flatnonzero(train_e["types"] == t) for t in range(n_types)]
-    disc = Discriminator(
+    disc = DiscriminatorSet(
         observation_space, action_space, [train_e["obs"][rows] for rows in by_type],
-        [train_e["actions"][rows] for rows in by_type], grad_penalty=grad_penalty,
+        [train_e["actions"][rows] for rows in by_type], grad_penalty=grad_penalty, seed=args.seed,
     )
     for _ in range(args.updates):
         for t in range(n_types):
