@@ -6,7 +6,8 @@ from sb3_contrib import RecurrentPPO
 from stable_baselines3 import PPO
 
 from edrd_sb3 import EDRDRewardWrapper, make_vec_env
-from edrd_sb3.sb3.behavior_cloning import CriticWarmupCallback, behavior_clone, critic_modules
+from edrd_sb3.sb3.behavior_cloning import CriticWarmupCallback, behavior_clone
+from edrd_sb3.sb3.internals import critic_modules
 
 
 def parameters(model, critic: bool):

@@ -20,6 +20,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.data.demonstrations import Demonstrations
+from edrd_sb3.sb3.internals import critic_modules, is_recurrent, lstm_state_shape
 
 
 @dataclass
@@ -82,8 +83,8 @@ def seed_normalization(vec_normalize: VecNormalize, demos: Demonstrations) -> No
 def _distribution(model: BaseAlgorithm, obs: th.Tensor):
     """The policy's action distribution for a batch of observations (recurrent: one fresh step each)."""
     policy = model.policy
-    if hasattr(policy, "lstm_hidden_state_shape"):
-        n_layers, _, hidden = policy.lstm_hidden_state_shape
+    if is_recurrent(policy):
+        n_layers, _, hidden = lstm_state_shape(policy)
         zeros = th.zeros(n_layers, len(obs), hidden, device=obs.device)
         starts = th.ones(len(obs), device=obs.device)
         distribution, _ = policy.get_distribution(obs, (zeros, zeros), starts)
@@ -186,18 +187,6 @@ def behavior_clone(
         val_error=None if discrete else score,
         val_accuracy_before=before,
     )
-
-
-def critic_modules(policy: th.nn.Module) -> List[th.nn.Module]:
-    """The value-function parts of an SB3 actor-critic policy (PPO, A2C, RecurrentPPO)."""
-    names = ("value_net", "lstm_critic", "critic", "vf_features_extractor")
-    modules = [getattr(policy, name) for name in names if isinstance(getattr(policy, name, None), th.nn.Module)]
-    value_mlp = getattr(getattr(policy, "mlp_extractor", None), "value_net", None)
-    if isinstance(value_mlp, th.nn.Module):
-        modules.append(value_mlp)
-    if not modules:
-        raise TypeError(f"{type(policy).__name__} has no value network to warm up (an actor-critic policy is needed).")
-    return modules
 
 
 class CriticWarmupCallback(BaseCallback):

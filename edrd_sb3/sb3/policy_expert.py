@@ -14,6 +14,7 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.experts.base import Actions, Expert, Observations
+from edrd_sb3.sb3.internals import is_recurrent, lstm_state_shape
 
 AlgoLike = Union[str, Type[BaseAlgorithm]]
 PathLike = Union[str, "os.PathLike[str]"]
@@ -191,7 +192,7 @@ class SB3PolicyExpert(Expert):
                 raise ValueError(
                     f"The VecNormalize statistics have shape {stats_shape} but the model observes {obs_shape}."
                 )
-        self.recurrent = hasattr(self.model.policy, "lstm_hidden_state_shape")
+        self.recurrent = is_recurrent(self.model.policy)
         self.agents: Optional[List[str]] = None
         self._states: Dict[str, Tuple[np.ndarray, np.ndarray]] = {}
         self._episode_start: Dict[str, bool] = {}
@@ -212,7 +213,7 @@ class SB3PolicyExpert(Expert):
     def _reset_states(self) -> None:
         """Zero LSTM states and a fresh episode start for every agent (recurrent policies only)."""
         if self.recurrent and self.agents is not None:
-            zeros = np.zeros(self.model.policy.lstm_hidden_state_shape, dtype=np.float32)
+            zeros = np.zeros(lstm_state_shape(self.model.policy), dtype=np.float32)
             self._states = {agent: (zeros.copy(), zeros.copy()) for agent in self.agents}
             self._episode_start = {agent: True for agent in self.agents}
 

@@ -14,8 +14,9 @@ from stable_baselines3.common.monitor import ResultsWriter
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvObs, VecEnvStepReturn
 
-from edrd_sb3.envs.registry import EnvLike, make_parallel_env
 from edrd_sb3.core.layout import TeamLayout
+from edrd_sb3.envs.registry import EnvLike, make_parallel_env
+from edrd_sb3.sb3.internals import in_process_parallel_envs, is_subprocess_vec, reset_subprocess_copies, worker_first_slots
 
 
 def team_rewards(rewards: np.ndarray, layout: TeamLayout, reduce: str = "mean") -> np.ndarray:
@@ -65,23 +66,15 @@ class PettingZooVecEnv(VecEnv):
 
     def reset(self) -> VecEnvObs:
         seed, self._team_seed = self._team_seed, None
-        if seed is not None and hasattr(self.venv, "pipes"):
-            obs, infos = self._reset_subprocesses(seed)
+        if seed is not None and is_subprocess_vec(self.venv):
+            # SuperSuit seeds worker i with seed + i and its copies j with seed + i + j, so copies of
+            # different workers collide. Send each worker the seed of its first copy instead.
+            seeds = [seed + start // self.layout.n_agents for start in worker_first_slots(self.venv)]
+            obs, infos = reset_subprocess_copies(self.venv, seeds)
         else:
             obs, infos = self.venv.reset(seed=seed)
         self.reset_infos = list(infos)
         return obs
-
-    def _reset_subprocesses(self, seed: int) -> Tuple[np.ndarray, List[Dict[str, Any]]]:
-        # SuperSuit seeds worker i with seed + i and its copies j with seed + i + j, so copies of
-        # different workers collide. Send each worker the seed of its first copy instead.
-        import copy
-
-        starts = self.venv.idx_starts
-        for i, pipe in enumerate(self.venv.pipes):
-            pipe.send(("reset", (seed + starts[i] // self.layout.n_agents, None)))
-        infos = self.venv._receive_info()
-        return np.array(self.venv.observations_buffers, copy=True), copy.deepcopy(infos)
 
     # -- stepping ----------------------------------------------------------------------------------
     def step_async(self, actions: np.ndarray) -> None:
@@ -99,11 +92,11 @@ class PettingZooVecEnv(VecEnv):
 
     # -- attributes --------------------------------------------------------------------------------
     def _copy_envs(self, indices: VecEnvIndices) -> List[Any]:
-        if not hasattr(self.venv, "vec_envs"):
+        if is_subprocess_vec(self.venv):
             raise AttributeError(
                 "get_attr/set_attr/env_method are only available with in-process copies (num_cpus=0 or 1)."
             )
-        copies = [markov_env.par_env for markov_env in self.venv.vec_envs]
+        copies = in_process_parallel_envs(self.venv)
         return [copies[self.layout.slot_team[i]] for i in self._get_indices(indices)]
 
     def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> List[Any]:

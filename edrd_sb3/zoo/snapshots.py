@@ -26,6 +26,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.core.discriminator import Discriminator
+from edrd_sb3.sb3.internals import at_last_rollout_step
 from edrd_sb3.zoo.runs import RunPaths
 
 
@@ -220,11 +221,7 @@ class StopOnRequestCallback(BaseCallback):
     def _on_step(self) -> bool:
         if self.stop.requested is None:
             return True
-        buffer = getattr(self.model, "rollout_buffer", None)
-        if buffer is None:
-            return False
-        # on_step runs before the step is added to the buffer: pos == size - 1 is the rollout's last step.
-        return buffer.pos < buffer.buffer_size - 1
+        return not at_last_rollout_step(self.model)
 
 
 class SnapshotCallback(BaseCallback):
