@@ -114,10 +114,6 @@ class PettingZooVecEnv(VecEnv):
     def env_is_wrapped(self, wrapper_class: Any, indices: VecEnvIndices = None) -> List[bool]:
         return [False for _ in self._get_indices(indices)]
 
-    def copy_env(self, team: int) -> Any:
-        """The PettingZoo env behind team ``team`` (in-process copies only)."""
-        return self._copy_envs([team * self.layout.n_agents])[0]
-
     def render(self, mode: Optional[str] = None) -> Optional[np.ndarray]:
         return self.venv.render()
 
