@@ -12,11 +12,11 @@ import sys
 from typing import Any, Dict, List, Optional, Sequence, TextIO, Tuple
 
 import numpy as np
-from stable_baselines3.common.base_class import BaseAlgorithm
 
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.envs.registry import make_parallel_env
+from edrd_sb3.sb3.policies import load_model
 from edrd_sb3.sb3.team_evaluation import (
     EP_LENGTH, TEAM_RETURN, TEST_SEED_OFFSET, evaluate_team_policy, nan_mean, nan_std, record_team_episode,
 )
@@ -78,11 +78,6 @@ def select_model_path(
             " (--load-best, --load-checkpoint N or --load-last-checkpoint pick another)."
         )
     return path
-
-
-def load_run_model(path: str, algo: str, device: str = "auto") -> BaseAlgorithm:
-    """Load a model zip with the class of ``algo`` (``ppo``, ``a2c``, ``recurrent_ppo`` / ``ppo_lstm``)."""
-    return hp.algo_class(algo).load(path, device=device)
 
 
 def run_vecnormalize(paths: RunPaths, model_path: str) -> Optional[str]:
@@ -176,7 +171,7 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
     model_path = select_model_path(paths, args.load_best, args.load_checkpoint, args.load_last_checkpoint)
     env_kwargs = {**run_env_kwargs(paths), **parse_key_values(args.env_kwargs)}
     vecnormalize = run_vecnormalize(paths, model_path)
-    model = load_run_model(model_path, args.algo, device=args.device)
+    model = load_model(model_path, args.algo, device=args.device)
     deterministic = not args.stochastic
     if args.seed is None:
         args.seed = int(load_run_yaml(paths.args).get("seed") or 0) + TEST_SEED_OFFSET

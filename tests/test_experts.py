@@ -11,7 +11,8 @@ from edrd_sb3.envs import make_parallel_env
 from edrd_sb3.envs.mpe import make_spread
 from edrd_sb3.experts.base import Actions, Expert, Observations
 from edrd_sb3.experts.mpe_controllers import CommunicationExpert, LookAheadController, PointMass, SpreadExpert
-from edrd_sb3.sb3.policy_expert import SB3PolicyExpert, detect_algo, load_sb3_model
+from edrd_sb3.sb3.policies import detect_algo, load_model
+from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 
 
 
@@ -182,7 +183,7 @@ def test_sb3_policy_round_trip(ppo_spread_path):
     assert detect_algo(ppo_spread_path) is PPO
     env = make_parallel_env("spread")
     expert = SB3PolicyExpert(ppo_spread_path[: -len(".zip")])  # the suffix may be left out, as in SB3
-    model = load_sb3_model(ppo_spread_path, algo="ppo")
+    model = load_model(ppo_spread_path, algo="ppo")
     observations, _ = env.reset(seed=0)
     expert.reset(env, observations, seed=0)
     for _ in range(5):

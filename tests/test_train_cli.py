@@ -13,7 +13,8 @@ import torch as th
 import yaml
 
 from edrd_sb3 import collect_demonstrations, save_demonstrations, train
-from edrd_sb3.zoo.snapshots import StopOnRequestCallback, resume_point, saved_timesteps
+from edrd_sb3.sb3.policies import saved_timesteps
+from edrd_sb3.zoo.snapshots import StopOnRequestCallback, resume_point
 from edrd_sb3.zoo.runs import RunPaths
 
 # 2 copies x 3 agents = 6 slots, 32 steps per rollout: 192 timesteps per rollout.
@@ -98,7 +99,7 @@ def test_interrupt_then_resume_reaches_the_same_budget_with_the_saved_discrimina
     assert second["num_timesteps"] == 4 * ROLLOUT  # what the uninterrupted run reaches
     assert second["run_folder"].endswith("spread_2")
     assert all(th.equal(seen["networks"][k], saved[k]) for k in saved)
-    from edrd_sb3.sb3.policy_expert import load_vecnormalize
+    from edrd_sb3.sb3.policies import load_vecnormalize
 
     # Restored statistics; learn()'s first reset then adds one observation per slot (6), as SB3 always does.
     assert seen["obs_count"] == pytest.approx(load_vecnormalize(paths.vecnormalize).obs_rms.count + 6)

@@ -8,7 +8,6 @@ rewards of a step, summed over the episode (see :func:`edrd_sb3.data.recorder.ru
 :class:`TeamEvalCallback` does this periodically during ``model.learn``.
 """
 
-import copy
 import numbers
 from typing import Any, Dict, List, Optional, Union
 
@@ -22,6 +21,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
+from edrd_sb3.sb3.policies import frozen_vecnormalize
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 from edrd_sb3.zoo.runs import RunPaths
 
@@ -108,17 +108,6 @@ def episode_metrics(env: EpisodeRecorder, spec_metrics: Optional[Any] = None) ->
         if key in metrics:
             metrics[f"metric_{key}"] = metrics.pop(key)
     return metrics
-
-
-def frozen_vecnormalize(vecnormalize: VecNormalize) -> VecNormalize:
-    """
-    A snapshot of ``vecnormalize``'s observation statistics that can be used for acting without
-    touching the training env (``training=False``, no reward normalisation, no inner env).
-    """
-    snapshot = copy.deepcopy(vecnormalize)  # VecNormalize pickles without its venv: stats only
-    snapshot.training = False
-    snapshot.norm_reward = False
-    return snapshot
 
 
 def evaluate_team_policy(

@@ -18,15 +18,12 @@ from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Tuple
 
 import torch as th
 import yaml
-from stable_baselines3 import A2C, PPO
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.utils import LinearSchedule
 
+from edrd_sb3.sb3 import policies
 from edrd_sb3.zoo.parsing import parse_key_values, parse_literal
 from edrd_sb3.sb3.reward_wrapper import REWARD_MODES
-
-ALGO_ALIASES = {"ppo_lstm": "recurrent_ppo"}
-ALGO_NAMES = ("ppo", "recurrent_ppo", "a2c")
 
 # Keys of a zoo entry that are not constructor arguments of the algorithm.
 ZOO_KEYS = (
@@ -76,21 +73,16 @@ class HyperparameterError(ValueError):
 
 
 def canonical_algo(algo: str) -> str:
-    """``"PPO"`` -> ``"ppo"``, ``"ppo_lstm"`` -> ``"recurrent_ppo"``; unknown names raise."""
-    name = ALGO_ALIASES.get(algo.lower(), algo.lower())
-    if name not in ALGO_NAMES:
-        raise HyperparameterError(f"Unknown algo {algo!r}; choose one of {list(ALGO_NAMES) + list(ALGO_ALIASES)}.")
-    return name
+    """:func:`edrd_sb3.sb3.policies.canonical_algo`, an unknown name raising :class:`HyperparameterError`."""
+    try:
+        return policies.canonical_algo(algo)
+    except ValueError as err:
+        raise HyperparameterError(str(err)) from None
 
 
 def algo_class(algo: str) -> Type[BaseAlgorithm]:
-    """The SB3 / sb3-contrib class of ``algo``."""
-    name = canonical_algo(algo)
-    if name == "recurrent_ppo":
-        from sb3_contrib import RecurrentPPO
-
-        return RecurrentPPO
-    return {"ppo": PPO, "a2c": A2C}[name]
+    """The SB3 / sb3-contrib class of ``algo`` (see :func:`canonical_algo`)."""
+    return policies.algo_class(canonical_algo(algo))
 
 
 def algo_arguments(algo: str) -> List[str]:

@@ -11,11 +11,9 @@ the end of the current rollout (so a resumed run collects the same rollouts as a
 one); a second Ctrl-C raises ``KeyboardInterrupt`` at once. Either way train.py saves a snapshot.
 """
 
-import json
 import os
 import signal
 import threading
-import zipfile
 from dataclasses import dataclass
 from types import FrameType
 from typing import Any, Dict, Optional
@@ -27,6 +25,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.core.discriminator import Discriminator
 from edrd_sb3.sb3.internals import at_last_rollout_step
+from edrd_sb3.sb3.policies import saved_timesteps
 from edrd_sb3.zoo.runs import RunPaths
 
 
@@ -65,15 +64,6 @@ def save_snapshot(
             vec_normalize.save(tmp)
     with atomic_path(snapshot.model, suffix=".zip") as tmp:
         model.save(tmp)
-
-
-def saved_timesteps(model_path: str) -> int:
-    """``num_timesteps`` stored in a model zip, read from its JSON ``data`` (nothing is unpickled)."""
-    try:
-        with zipfile.ZipFile(model_path) as archive:
-            return int(json.loads(archive.read("data"))["num_timesteps"])
-    except (zipfile.BadZipFile, KeyError, ValueError, json.JSONDecodeError) as err:
-        raise ValueError(f"{model_path!r} is not a model zip saved by Stable-Baselines3 ({err}).") from err
 
 
 @dataclass(frozen=True)
