@@ -21,30 +21,7 @@ from edrd_sb3.sb3.team_evaluation import (
     EP_LENGTH, TEAM_RETURN, TEST_SEED_OFFSET, evaluate_team_policy, nan_mean, nan_std, record_team_episode,
 )
 from edrd_sb3.zoo.parsing import parse_key_values
-from edrd_sb3.zoo.runs import RunPaths, find_run
-
-
-def load_run_yaml(path: str) -> Dict[str, Any]:
-    """A run's ``args.yml`` or ``config.yml`` as a dict (empty when the file does not exist)."""
-    return hp.read_yaml(path) if os.path.isfile(path) else {}
-
-
-def as_kwargs(value: Any, source: str) -> Dict[str, Any]:
-    """Env kwargs stored as a dict, ``None`` or a list of ``key:value`` strings, as a dict."""
-    if value is None:
-        return {}
-    if isinstance(value, dict):
-        return dict(value)
-    if isinstance(value, (list, tuple)) and all(isinstance(item, str) for item in value):
-        return parse_key_values(value)
-    raise ValueError(f"env_kwargs in {source} should be a mapping or a list of key:value strings, got {value!r}.")
-
-
-def run_env_kwargs(paths: RunPaths) -> Dict[str, Any]:
-    """The env kwargs a run was trained with: ``config.yml``'s ``env_kwargs`` overridden by ``args.yml``'s."""
-    kwargs = as_kwargs(load_run_yaml(paths.config).get("env_kwargs"), paths.config)
-    kwargs.update(as_kwargs(load_run_yaml(paths.args).get("env_kwargs"), paths.args))
-    return kwargs
+from edrd_sb3.zoo.runs import RunPaths, find_run, run_env_kwargs
 
 
 def select_model_path(
@@ -174,7 +151,7 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
     model = load_model(model_path, args.algo, device=args.device)
     deterministic = not args.stochastic
     if args.seed is None:
-        args.seed = int(load_run_yaml(paths.args).get("seed") or 0) + TEST_SEED_OFFSET
+        args.seed = int(paths.read_args().get("seed") or 0) + TEST_SEED_OFFSET
     results = evaluate_team_policy(
         model, args.env, n_episodes=args.n_episodes, env_kwargs=env_kwargs, seed=args.seed,
         deterministic=deterministic, vecnormalize=vecnormalize,

@@ -19,8 +19,7 @@ import numpy as np
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.envs.registry import make_parallel_env
-from edrd_sb3.evaluate import load_run_yaml, run_env_kwargs
-from edrd_sb3.zoo.runs import RunPaths, find_run, run_ids
+from edrd_sb3.zoo.runs import RunPaths, find_run, run_env_kwargs, run_ids
 
 GROUP_BY = ("reward", "algo", "none")
 MONITOR_SUFFIX = ", training monitor"
@@ -43,9 +42,9 @@ def run_reward_mode(paths: RunPaths) -> Optional[str]:
     The reward mode of a run: ``reward`` in ``args.yml`` (the ``--reward`` flag), else the resolved
     ``edrd.mode`` (or a top-level ``reward``) in ``config.yml``; ``None`` when neither says.
     """
-    mode = load_run_yaml(paths.args).get("reward")
+    mode = paths.read_args().get("reward")
     if mode is None:
-        config = load_run_yaml(paths.config)
+        config = paths.read_config()
         edrd = config.get("edrd")
         mode = edrd.get("mode") if isinstance(edrd, dict) else None
         mode = config.get("reward") if mode is None else mode
@@ -104,7 +103,7 @@ def superseded_runs(runs: Dict[int, RunPaths]) -> Dict[int, int]:
     by_root = {os.path.abspath(paths.root): run_id for run_id, paths in runs.items()}
     continued: Dict[int, int] = {}
     for run_id, paths in runs.items():
-        parent = load_run_yaml(paths.args).get("continues_run")
+        parent = paths.read_args().get("continues_run")
         if parent is not None and os.path.abspath(parent) in by_root:
             continued[by_root[os.path.abspath(parent)]] = run_id
     return continued

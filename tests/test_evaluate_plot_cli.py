@@ -12,7 +12,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3 import EDRDRewardWrapper, collect_demonstrations, make_vec_env
 from edrd_sb3 import evaluate, plot
-from edrd_sb3.zoo.runs import RunPaths, find_run, new_run
+from edrd_sb3.zoo.runs import RunPaths, find_run, new_run, read_run_yaml, run_env_kwargs
 
 ENV_KWARGS = {"max_cycles": 5}
 
@@ -113,3 +113,16 @@ def test_plot_labels_must_match_the_curves(tmp_path):
     with pytest.raises(SystemExit, match="2 curves"):
         plot.main(["-f", str(logs), "--algo", "ppo", "--env", "spread", "--labels", "only-one", "-o", str(tmp_path / "x.png")])
 
+
+
+def test_run_yaml_reader(tmp_path):
+    paths = RunPaths(str(tmp_path), "spread")
+    assert paths.read_args() == {} and paths.read_config() == {}  # missing files
+    (tmp_path / "args.yml").write_text("")
+    assert paths.read_args() == {}
+    (tmp_path / "args.yml").write_text(yaml.safe_dump({"env_kwargs": ["N:4"]}))
+    (tmp_path / "config.yml").write_text(yaml.safe_dump({"env_kwargs": {"N": 3, "max_cycles": 5}}))
+    assert run_env_kwargs(paths) == {"N": 4, "max_cycles": 5}  # args.yml wins over config.yml
+    (tmp_path / "config.yml").write_text("- a list\n")
+    with pytest.raises(ValueError, match="must hold a mapping"):
+        read_run_yaml(paths.config)

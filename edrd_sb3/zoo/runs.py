@@ -4,7 +4,40 @@ import glob
 import os
 import re
 from dataclasses import dataclass
-from typing import List, Optional
+from typing import Any, Dict, List, Optional
+
+import yaml
+
+from edrd_sb3.zoo.parsing import parse_key_values
+
+
+def read_run_yaml(path: str) -> Dict[str, Any]:
+    """
+    A run's ``args.yml`` or ``config.yml`` (or any YAML mapping), read with ``yaml.safe_load``.
+
+    :param path: the YAML file
+    :return: its mapping; empty when the file does not exist or is empty
+    """
+    if not os.path.isfile(path):
+        return {}
+    with open(path, encoding="utf-8") as f:
+        data = yaml.safe_load(f)
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ValueError(f"{path!r} must hold a mapping, got {type(data).__name__}.")
+    return data
+
+
+def as_kwargs(value: Any, source: str) -> Dict[str, Any]:
+    """Env kwargs stored as a dict, ``None`` or a list of ``key:value`` strings, as a dict."""
+    if value is None:
+        return {}
+    if isinstance(value, dict):
+        return dict(value)
+    if isinstance(value, (list, tuple)) and all(isinstance(item, str) for item in value):
+        return parse_key_values(value)
+    raise ValueError(f"env_kwargs in {source} should be a mapping or a list of key:value strings, got {value!r}.")
 
 
 @dataclass(frozen=True)
@@ -78,6 +111,14 @@ class RunPaths:
     def args(self) -> str:
         return os.path.join(self.root, "args.yml")
 
+    def read_config(self) -> Dict[str, Any]:
+        """The resolved hyperparameters in :attr:`config` (empty when missing)."""
+        return read_run_yaml(self.config)
+
+    def read_args(self) -> Dict[str, Any]:
+        """The command-line arguments in :attr:`args` (empty when missing)."""
+        return read_run_yaml(self.args)
+
     @property
     def command(self) -> str:
         return os.path.join(self.root, "command.txt")
@@ -93,6 +134,13 @@ class RunPaths:
     @property
     def tensorboard(self) -> str:
         return os.path.join(self.root, "tb")
+
+
+def run_env_kwargs(paths: RunPaths) -> Dict[str, Any]:
+    """The env kwargs a run was trained with: ``config.yml``'s ``env_kwargs`` overridden by ``args.yml``'s."""
+    kwargs = as_kwargs(paths.read_config().get("env_kwargs"), paths.config)
+    kwargs.update(as_kwargs(paths.read_args().get("env_kwargs"), paths.args))
+    return kwargs
 
 
 def run_ids(log_folder: str, algo: str, env: str) -> List[int]:

@@ -26,7 +26,7 @@ from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.core.discriminator import Discriminator
 from edrd_sb3.sb3.internals import at_last_rollout_step
 from edrd_sb3.sb3.policies import saved_timesteps
-from edrd_sb3.zoo.runs import RunPaths
+from edrd_sb3.zoo.runs import RunPaths, read_run_yaml
 
 
 @dataclass(frozen=True)
@@ -84,13 +84,7 @@ class ResumePoint:
 
 def _run_of(folder: str) -> RunPaths:
     """RunPaths of a run folder, the env name read from its ``args.yml`` (else from ``<env>_<id>``)."""
-    import yaml
-
-    args_file = os.path.join(folder, "args.yml")
-    env = None
-    if os.path.isfile(args_file):
-        with open(args_file, encoding="utf-8") as f:
-            env = (yaml.safe_load(f) or {}).get("env")
+    env = read_run_yaml(os.path.join(folder, "args.yml")).get("env")
     if env is None:
         name, _, run_id = os.path.basename(os.path.normpath(folder)).rpartition("_")
         if not name or not run_id.isdigit():
