@@ -131,10 +131,6 @@ class RunPaths:
     def evaluations(self) -> str:
         return os.path.join(self.root, "evaluations.npz")
 
-    @property
-    def tensorboard(self) -> str:
-        return os.path.join(self.root, "tb")
-
 
 def run_env_kwargs(paths: RunPaths) -> Dict[str, Any]:
     """The env kwargs a run was trained with: ``config.yml``'s ``env_kwargs`` overridden by ``args.yml``'s."""
