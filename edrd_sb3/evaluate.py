@@ -12,39 +12,16 @@ import sys
 from typing import Any, Dict, List, Optional, Sequence, TextIO, Tuple
 
 import numpy as np
-from stable_baselines3.common.base_class import BaseAlgorithm
 
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.envs.registry import make_parallel_env
+from edrd_sb3.sb3.policies import load_model
 from edrd_sb3.sb3.team_evaluation import (
     EP_LENGTH, TEAM_RETURN, TEST_SEED_OFFSET, evaluate_team_policy, nan_mean, nan_std, record_team_episode,
 )
 from edrd_sb3.zoo.parsing import parse_key_values
-from edrd_sb3.zoo.runs import RunPaths, find_run
-
-
-def load_run_yaml(path: str) -> Dict[str, Any]:
-    """A run's ``args.yml`` or ``config.yml`` as a dict (empty when the file does not exist)."""
-    return hp.read_yaml(path) if os.path.isfile(path) else {}
-
-
-def as_kwargs(value: Any, source: str) -> Dict[str, Any]:
-    """Env kwargs stored as a dict, ``None`` or a list of ``key:value`` strings, as a dict."""
-    if value is None:
-        return {}
-    if isinstance(value, dict):
-        return dict(value)
-    if isinstance(value, (list, tuple)) and all(isinstance(item, str) for item in value):
-        return parse_key_values(value)
-    raise ValueError(f"env_kwargs in {source} should be a mapping or a list of key:value strings, got {value!r}.")
-
-
-def run_env_kwargs(paths: RunPaths) -> Dict[str, Any]:
-    """The env kwargs a run was trained with: ``config.yml``'s ``env_kwargs`` overridden by ``args.yml``'s."""
-    kwargs = as_kwargs(load_run_yaml(paths.config).get("env_kwargs"), paths.config)
-    kwargs.update(as_kwargs(load_run_yaml(paths.args).get("env_kwargs"), paths.args))
-    return kwargs
+from edrd_sb3.zoo.runs import RunPaths, find_run, run_env_kwargs
 
 
 def select_model_path(
@@ -78,11 +55,6 @@ def select_model_path(
             " (--load-best, --load-checkpoint N or --load-last-checkpoint pick another)."
         )
     return path
-
-
-def load_run_model(path: str, algo: str, device: str = "auto") -> BaseAlgorithm:
-    """Load a model zip with the class of ``algo`` (``ppo``, ``a2c``, ``recurrent_ppo`` / ``ppo_lstm``)."""
-    return hp.algo_class(algo).load(path, device=device)
 
 
 def run_vecnormalize(paths: RunPaths, model_path: str) -> Optional[str]:
@@ -176,10 +148,10 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
     model_path = select_model_path(paths, args.load_best, args.load_checkpoint, args.load_last_checkpoint)
     env_kwargs = {**run_env_kwargs(paths), **parse_key_values(args.env_kwargs)}
     vecnormalize = run_vecnormalize(paths, model_path)
-    model = load_run_model(model_path, args.algo, device=args.device)
+    model = load_model(model_path, args.algo, device=args.device)
     deterministic = not args.stochastic
     if args.seed is None:
-        args.seed = int(load_run_yaml(paths.args).get("seed") or 0) + TEST_SEED_OFFSET
+        args.seed = int(paths.read_args().get("seed") or 0) + TEST_SEED_OFFSET
     results = evaluate_team_policy(
         model, args.env, n_episodes=args.n_episodes, env_kwargs=env_kwargs, seed=args.seed,
         deterministic=deterministic, vecnormalize=vecnormalize,

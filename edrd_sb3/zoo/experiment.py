@@ -29,6 +29,7 @@ from edrd_sb3.data.recorder import collect_demonstrations
 from edrd_sb3.envs.registry import get_env_spec, list_envs
 from edrd_sb3.sb3.behavior_cloning import BCResult, CriticWarmupCallback, behavior_clone
 from edrd_sb3.sb3.callbacks import EDRDCallback
+from edrd_sb3.sb3.internals import check_dependency_internals
 from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper, build_reward_model, uses_discriminator
 from edrd_sb3.sb3.team_evaluation import EVAL_SEED_OFFSET, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy
 from edrd_sb3.sb3.vec_env import TeamVecMonitor, find_wrapper, make_vec_env
@@ -45,15 +46,11 @@ from edrd_sb3.zoo.snapshots import (
 )
 
 
-def _read_yaml_or_empty(path: str) -> Dict[str, Any]:
-    return hp.read_yaml(path) if os.path.isfile(path) else {}
-
-
 def resolve_hyperparams(args: argparse.Namespace, resume: Optional[ResumePoint]) -> Dict[str, Any]:
     """Fill ``args.algo``/``args.env`` (from the run being continued, if any) and return the hyperparameters."""
     base = None
     if resume is not None:
-        saved = _read_yaml_or_empty(resume.run.args)
+        saved = resume.run.read_args()
         for name in ("algo", "env"):
             given, stored = getattr(args, name), saved.get(name)
             if given is not None and stored is not None:
@@ -64,7 +61,7 @@ def resolve_hyperparams(args: argparse.Namespace, resume: Optional[ResumePoint])
             setattr(args, name, given if given is not None else stored)
         if not args.env_kwargs and saved.get("env_kwargs_items"):
             args.env_kwargs = list(saved["env_kwargs_items"])
-        base = _read_yaml_or_empty(resume.run.config) or None
+        base = resume.run.read_config() or None
     if args.algo is None:
         args.algo = "ppo"
     if args.env is None:
@@ -121,6 +118,7 @@ class ExperimentManager:
     def setup(self) -> None:
         """Resolve, build and check everything; only then create the run folder and its files."""
         args = self.args
+        check_dependency_internals()
         self.resume = resume_point(args.trained_agent) if args.trained_agent else None
         self.hyperparams = resolve_hyperparams(args, self.resume)
         edrd = self.hyperparams["edrd"]

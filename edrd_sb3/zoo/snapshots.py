@@ -11,11 +11,9 @@ the end of the current rollout (so a resumed run collects the same rollouts as a
 one); a second Ctrl-C raises ``KeyboardInterrupt`` at once. Either way train.py saves a snapshot.
 """
 
-import json
 import os
 import signal
 import threading
-import zipfile
 from dataclasses import dataclass
 from types import FrameType
 from typing import Any, Dict, Optional
@@ -26,7 +24,9 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.core.reward_model import EDRDRewardModel
-from edrd_sb3.zoo.runs import RunPaths
+from edrd_sb3.sb3.internals import at_last_rollout_step
+from edrd_sb3.sb3.policies import saved_timesteps
+from edrd_sb3.zoo.runs import RunPaths, read_run_yaml
 
 
 @dataclass(frozen=True)
@@ -68,15 +68,6 @@ def save_snapshot(
         model.save(tmp)
 
 
-def saved_timesteps(model_path: str) -> int:
-    """``num_timesteps`` stored in a model zip, read from its JSON ``data`` (nothing is unpickled)."""
-    try:
-        with zipfile.ZipFile(model_path) as archive:
-            return int(json.loads(archive.read("data"))["num_timesteps"])
-    except (zipfile.BadZipFile, KeyError, ValueError, json.JSONDecodeError) as err:
-        raise ValueError(f"{model_path!r} is not a model zip saved by Stable-Baselines3 ({err}).") from err
-
-
 @dataclass(frozen=True)
 class ResumePoint:
     """Where ``-i`` continues from.
@@ -95,13 +86,7 @@ class ResumePoint:
 
 def _run_of(folder: str) -> RunPaths:
     """RunPaths of a run folder, the env name read from its ``args.yml`` (else from ``<env>_<id>``)."""
-    import yaml
-
-    args_file = os.path.join(folder, "args.yml")
-    env = None
-    if os.path.isfile(args_file):
-        with open(args_file, encoding="utf-8") as f:
-            env = (yaml.safe_load(f) or {}).get("env")
+    env = read_run_yaml(os.path.join(folder, "args.yml")).get("env")
     if env is None:
         name, _, run_id = os.path.basename(os.path.normpath(folder)).rpartition("_")
         if not name or not run_id.isdigit():
@@ -218,11 +203,7 @@ class StopOnRequestCallback(BaseCallback):
     def _on_step(self) -> bool:
         if self.stop.requested is None:
             return True
-        buffer = getattr(self.model, "rollout_buffer", None)
-        if buffer is None:
-            return False
-        # on_step runs before the step is added to the buffer: pos == size - 1 is the rollout's last step.
-        return buffer.pos < buffer.buffer_size - 1
+        return not at_last_rollout_step(self.model)
 
 
 class SnapshotCallback(BaseCallback):
