@@ -71,7 +71,7 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
         spec = get_env_spec(env_name)
         if spec.expert is None:
             raise ValueError(f"{env_name!r} has no built-in expert to benchmark.")
-        for label, factory in (("expert", spec.expert), ("random", UniformRandomExpert)):
+        for label, factory in (("expert", spec.make_expert), ("random", UniformRandomExpert)):
             start = time.perf_counter()
             result = evaluate(env_name, factory, seeds)
             extras = "  ".join(f"{key} {values.mean():.3f}" for key, values in result.items() if key != "return")

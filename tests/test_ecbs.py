@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 
 from edrd_sb3.envs.formation import FormationEnv
 from edrd_sb3.experts.base import Expert
-from edrd_sb3.experts.ecbs import bfs_distances, plan_paths, retime_for_formation, validate_plan
+from edrd_sb3.envs.grid import bfs_distances
+from edrd_sb3.experts.ecbs import plan_paths, retime_for_formation, validate_plan
 from edrd_sb3.experts.formation_planner import FormationExpert
 
 

@@ -3,7 +3,8 @@
 import pytest
 from pettingzoo.test import parallel_api_test
 
-from edrd_sb3.envs import get_env_spec, list_envs, make_parallel_env
+from edrd_sb3.envs import EnvSpec, get_env_spec, list_envs, make_parallel_env
+from edrd_sb3.envs.registry import resolve_callable
 
 
 @pytest.mark.parametrize("name", ["spread", "communication"])
@@ -43,3 +44,31 @@ def test_user_parallel_env_and_factory_are_accepted(team_env_factory):
     assert make_parallel_env(team_env_factory, {"n_agents": 2}).possible_agents == ["agent_0", "agent_1"]
     with pytest.raises(TypeError, match="ParallelEnv"):
         make_parallel_env(lambda: object())
+
+
+@pytest.mark.parametrize(
+    "name, expert_class",
+    [("spread", "SpreadExpert"), ("communication", "CommunicationExpert"), ("formation-32-0.05", "FormationExpert")],
+)
+def test_builtin_experts_are_import_paths_resolved_on_use(name, expert_class):
+    spec = get_env_spec(name)
+    assert isinstance(spec.expert, str)  # the env module does not import its expert
+    env = make_parallel_env(name)
+    expert = spec.make_expert(env)
+    assert type(expert).__name__ == expert_class and type(expert) is resolve_callable(spec.expert)
+
+
+def test_expert_factory_or_bad_reference(team_env_factory):
+    env = team_env_factory()
+    assert EnvSpec("t", team_env_factory, expert=lambda e: ("expert of", e)).make_expert(env) == ("expert of", env)
+    with pytest.raises(ValueError, match="'t' has no built-in expert"):
+        EnvSpec("t", team_env_factory).make_expert(env)
+    with pytest.raises(ImportError, match="'edrd_sb3.no_such_module:X'.*no module named 'edrd_sb3.no_such_module'"):
+        EnvSpec("t", team_env_factory, expert="edrd_sb3.no_such_module:X").make_expert(env)
+    with pytest.raises(ImportError, match="'edrd_sb3.envs.mpe:NoSuchExpert'.*no attribute 'NoSuchExpert'"):
+        resolve_callable("edrd_sb3.envs.mpe:NoSuchExpert")
+    with pytest.raises(ValueError, match="'package.module:attribute'"):
+        resolve_callable("edrd_sb3.envs.mpe.make_spread")
+    with pytest.raises(TypeError, match="not a callable"):
+        resolve_callable("edrd_sb3.envs.mpe:COVER_RADIUS")
+    assert resolve_callable("edrd_sb3.envs.registry:EnvSpec.make_expert") is EnvSpec.make_expert

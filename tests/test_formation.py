@@ -15,7 +15,7 @@ from edrd_sb3.envs.formation import (
     default_formation,
     demo_count,
 )
-from edrd_sb3.experts.ecbs import bfs_distances
+from edrd_sb3.envs.grid import bfs_distances
 from edrd_sb3.experts.formation_planner import run_expert_episode
 
 STAY, UP, DOWN, LEFT, RIGHT = range(5)

@@ -78,7 +78,7 @@ def collect_demonstrations(
                 "This env has no built-in expert: pass `expert=` (an edrd_sb3.experts.Expert) or, on the command "
                 "line, --expert path/to/model.zip."
             )
-        expert = spec.expert(par_env)
+        expert = spec.make_expert(par_env)
         expert_kind = expert_kind or type(expert).__name__
     episodes: List[Dict[str, Any]] = []
     kept: List[int] = []

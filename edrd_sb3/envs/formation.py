@@ -15,10 +15,8 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo.utils.env import ParallelEnv
 
+from edrd_sb3.envs.grid import MOVES, Cell, bfs_distances_many
 from edrd_sb3.envs.registry import EnvSpec, register_env
-from edrd_sb3.experts.ecbs import MOVES, bfs_distances_many
-
-Cell = Tuple[int, int]
 
 PAPER_MAP_SIZES = (32, 64, 128, 256, 512)
 PAPER_DENSITIES = (0.05, 0.15)
@@ -498,12 +496,6 @@ def formation_metrics(env: ParallelEnv) -> Dict[str, float]:
     return env.unwrapped.episode_metrics()
 
 
-def _formation_expert(env: ParallelEnv):
-    from edrd_sb3.experts.formation_planner import FormationExpert
-
-    return FormationExpert(env)
-
-
 _DEFAULTS = dict(
     n_agents=3,
     view_size=9,
@@ -529,7 +521,7 @@ for _size in PAPER_MAP_SIZES:
                 name=f"formation-{_size}-{_density}",
                 factory=FormationEnv,
                 default_kwargs=dict(map_size=_size, obstacle_density=_density, **_DEFAULTS),
-                expert=_formation_expert,
+                expert="edrd_sb3.experts.formation_planner:FormationExpert",
                 episode_metrics=formation_metrics,
                 description=(
                     f"Formation grid world {_size}x{_size}, obstacle density {_density}, 3 agents, ECBS expert; "

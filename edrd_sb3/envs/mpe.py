@@ -45,24 +45,12 @@ def communication_metrics(env: ParallelEnv) -> Dict[str, float]:
     return {"final_distance": distance, "reached": float(distance < COVER_RADIUS)}
 
 
-def _spread_expert(env: ParallelEnv):
-    from edrd_sb3.experts.mpe_controllers import SpreadExpert
-
-    return SpreadExpert(env)
-
-
-def _communication_expert(env: ParallelEnv):
-    from edrd_sb3.experts.mpe_controllers import CommunicationExpert
-
-    return CommunicationExpert(env)
-
-
 register_env(
     EnvSpec(
         name="spread",
         factory=make_spread,
         default_kwargs=dict(N=3, local_ratio=0.0, max_cycles=25, continuous_actions=False),
-        expert=_spread_expert,
+        expert="edrd_sb3.experts.mpe_controllers:SpreadExpert",
         episode_metrics=spread_metrics,
         description="MPE cooperative navigation: 3 agents cover 3 landmarks, pure team reward",
     )
@@ -72,7 +60,7 @@ register_env(
         name="communication",
         factory=make_communication,
         default_kwargs=dict(max_cycles=25, continuous_actions=False),
-        expert=_communication_expert,
+        expert="edrd_sb3.experts.mpe_controllers:CommunicationExpert",
         episode_metrics=communication_metrics,
         description="MPE cooperative communication: a speaker guides a listener (heterogeneous, padded)",
     )

@@ -1,6 +1,7 @@
 """Named environments with their defaults, their built-in expert and their evaluation metrics."""
 
 import difflib
+import importlib
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional, Union
 
@@ -9,6 +10,9 @@ from pettingzoo.utils.env import ParallelEnv
 EnvFactory = Callable[..., ParallelEnv]
 # An expert factory takes the (padded) ParallelEnv it will act in and returns an ``Expert``.
 ExpertFactory = Callable[[ParallelEnv], Any]
+# A factory, or the import path ``"package.module:attribute"`` of one (resolved on first use, so an
+# env module never imports its expert's, higher-layer, module).
+ExpertRef = Union[str, ExpertFactory]
 # Metrics read off the env at the end of an episode (e.g. landmarks covered), for evaluation.
 MetricsFn = Callable[[ParallelEnv], Dict[str, float]]
 EnvLike = Union[str, ParallelEnv, EnvFactory]
@@ -22,7 +26,8 @@ class EnvSpec:
     :param name: registry name, e.g. ``"spread"``
     :param factory: builds the PettingZoo ``ParallelEnv`` from keyword arguments
     :param default_kwargs: keyword arguments used unless the user overrides them
-    :param expert: factory of the built-in expert used by ``python -m edrd_sb3.collect``
+    :param expert: the built-in expert used by ``python -m edrd_sb3.collect``: a factory taking the
+        env, or its import path ``"package.module:attribute"`` (see :func:`resolve_callable`)
     :param episode_metrics: metrics read off the env after the last step of an episode
     :param description: one line shown in listings and error messages
     """
@@ -30,7 +35,7 @@ class EnvSpec:
     name: str
     factory: EnvFactory
     default_kwargs: Dict[str, Any] = field(default_factory=dict)
-    expert: Optional[ExpertFactory] = None
+    expert: Optional[ExpertRef] = None
     episode_metrics: Optional[MetricsFn] = None
     description: str = ""
 
@@ -45,6 +50,45 @@ class EnvSpec:
                 f"Bad env kwargs for {self.name!r} ({e}). Its defaults are {self.default_kwargs}; "
                 "check the spelling of --env-kwargs."
             ) from e
+
+    def make_expert(self, env: ParallelEnv) -> Any:
+        """
+        The built-in expert for ``env``.
+
+        :param env: the (padded) ParallelEnv the expert will act in
+        :return: an :class:`~edrd_sb3.experts.base.Expert`
+        """
+        if self.expert is None:
+            raise ValueError(f"The env {self.name!r} has no built-in expert.")
+        factory = resolve_callable(self.expert) if isinstance(self.expert, str) else self.expert
+        return factory(env)
+
+
+def resolve_callable(ref: str) -> Callable[..., Any]:
+    """
+    The callable named by an import path (imported, never evaluated).
+
+    :param ref: ``"package.module:attribute"``, e.g. ``"edrd_sb3.experts.mpe_controllers:SpreadExpert"``
+    :return: the attribute (dotted attributes are followed)
+    :raises ImportError: naming ``ref`` when its module or attribute is missing
+    :raises ValueError: when ``ref`` is not of the form ``"package.module:attribute"``
+    :raises TypeError: when the attribute is not callable
+    """
+    module_name, sep, attribute = ref.partition(":")
+    if not sep or not module_name or not attribute:
+        raise ValueError(f"Bad import path {ref!r}: expected 'package.module:attribute'.")
+    try:
+        target: Any = importlib.import_module(module_name)
+    except ModuleNotFoundError as e:
+        raise ImportError(f"Cannot resolve {ref!r}: no module named {e.name!r}.") from e
+    for name in attribute.split("."):
+        try:
+            target = getattr(target, name)
+        except AttributeError:
+            raise ImportError(f"Cannot resolve {ref!r}: module {module_name!r} has no attribute {attribute!r}.") from None
+    if not callable(target):
+        raise TypeError(f"Cannot resolve {ref!r}: {attribute!r} is a {type(target).__name__}, not a callable.")
+    return target
 
 
 _REGISTRY: Dict[str, EnvSpec] = {}

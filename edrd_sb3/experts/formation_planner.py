@@ -5,7 +5,8 @@ from typing import Dict, List, Optional
 from pettingzoo.utils.env import ParallelEnv
 
 from edrd_sb3.experts.base import Actions, Expert, Observations
-from edrd_sb3.experts.ecbs import MOVES, PlanResult, plan_paths
+from edrd_sb3.envs.grid import MOVES
+from edrd_sb3.experts.ecbs import PlanResult, plan_paths
 
 _ACTION_OF_MOVE = {move: action for action, move in enumerate(MOVES)}
 
