@@ -18,8 +18,9 @@ import sys
 import time
 from typing import Dict, List
 
+from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.formation import PAPER_DENSITIES, PAPER_MAP_SIZES, FormationEnv
-from edrd_sb3.experts.formation_planner import FormationExpert, run_expert_episode
+from edrd_sb3.experts.formation_planner import FormationExpert
 
 
 def parse_counts(items: List[str]) -> Dict[int, int]:
@@ -82,7 +83,8 @@ def main() -> None:
         for density in PAPER_DENSITIES:
             env = FormationEnv(map_size=size, obstacle_density=density)
             tic = time.perf_counter()
-            infos = [run_expert_episode(env, seed=1000 + e, w=args.w) for e in range(n_episodes)]
+            expert, first = FormationExpert(env, w=args.w), env.possible_agents[0]
+            infos = [run_episode(env, expert, seed=1000 + e)["infos"][first] for e in range(n_episodes)]
             n_ok = sum(info["success"] for info in infos)
             mean = {key: statistics.fmean(info[key] for info in infos) for key in ("makespan", "formation_loss", "mean_step_reward")}
             print(

@@ -15,8 +15,9 @@ from edrd_sb3.envs.formation import (
     default_formation,
     demo_count,
 )
+from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.grid import bfs_distances
-from edrd_sb3.experts.formation_planner import run_expert_episode
+from edrd_sb3.experts.formation_planner import FormationExpert
 
 STAY, UP, DOWN, LEFT, RIGHT = range(5)
 AGENTS = ["agent_0", "agent_1", "agent_2"]
@@ -265,7 +266,8 @@ def test_supersuit_vec_env():
 @pytest.mark.parametrize("density", [0.05, 0.15])
 def test_expert_reaches_the_goal_on_32x32(density):
     env = FormationEnv(map_size=32, obstacle_density=density)
+    expert = FormationExpert(env)
     for seed in range(5):
-        info = run_expert_episode(env, seed=seed)
+        info = run_episode(env, expert, seed)["infos"]["agent_0"]
         assert info["success"] == 1.0 and info["collision"] == 0.0
         assert info["makespan"] <= 2 * 32

@@ -13,13 +13,22 @@ from edrd_sb3.core.layout import default_agent_type
 
 
 def run_episode(env: Any, expert: Expert, seed: Optional[int]) -> Dict[str, Any]:
-    """One episode of ``expert`` in a PettingZoo ParallelEnv: stacked obs, actions and team return."""
+    """
+    Play one episode of ``expert`` in a PettingZoo ParallelEnv (the one episode player of the package).
+
+    :param env: the ParallelEnv, reset with ``seed``
+    :param expert: the demonstrator, reset after the env
+    :param seed: seed of ``env.reset`` and ``expert.reset``
+    :return: ``"obs"`` and ``"actions"`` stacked ``[T, n_agents, ...]``, the team ``"return"`` and the
+        last step's ``"infos"`` (per agent; e.g. the formation env's episode metrics)
+    """
     agents = list(env.possible_agents)
     observations, _ = env.reset(seed=seed)
     expert.reset(env, observations, seed)
     obs_rows: List[np.ndarray] = []
     act_rows: List[np.ndarray] = []
     team_return = 0.0
+    infos: Dict[str, Any] = {}
     while env.agents:
         actions = expert.act(observations)
         missing = [a for a in env.agents if a not in actions]
@@ -27,11 +36,11 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int]) -> Dict[str, Any]
             raise ValueError(f"The expert returned no action for {missing}.")
         obs_rows.append(np.stack([np.asarray(observations[a]) for a in agents]))
         act_rows.append(np.stack([np.asarray(actions[a]) for a in agents]))
-        observations, rewards, terminations, truncations, _ = env.step({a: actions[a] for a in env.agents})
+        observations, rewards, terminations, truncations, infos = env.step({a: actions[a] for a in env.agents})
         team_return += float(np.mean([rewards[a] for a in agents if a in rewards]))
         if all(terminations.get(a, False) or truncations.get(a, False) for a in agents):
             break
-    return {"obs": np.stack(obs_rows), "actions": np.stack(act_rows), "return": team_return}
+    return {"obs": np.stack(obs_rows), "actions": np.stack(act_rows), "return": team_return, "infos": infos}
 
 
 def select_episodes(returns: Sequence[float], min_return: Optional[float], top_frac: Optional[float]) -> List[int]:

@@ -101,16 +101,4 @@ class FormationExpert(Expert):
         ]
 
 
-def run_expert_episode(env: ParallelEnv, seed: Optional[int] = None, **expert_kwargs) -> Dict[str, float]:
-    """Play one episode of ``env`` with a :class:`FormationExpert`; returns the episode's final info."""
-    obs, _ = env.reset(seed=seed)
-    expert = FormationExpert(env, **expert_kwargs)
-    expert.reset(env, obs, seed)
-    info: Dict[str, float] = {}
-    while env.agents:
-        obs, _, _, _, infos = env.step(expert.act(obs))
-        info = next(iter(infos.values()))
-    return info
-
-
-__all__ = ["FormationExpert", "run_expert_episode"]
+__all__ = ["FormationExpert"]
