@@ -26,6 +26,19 @@ def test_round_trip_without_pickle(tmp_path):
         assert json.loads(str(data["meta"]))["package_version"]
 
 
+def test_pairs_of_agents_selects_agents_and_rows():
+    demos = make_demos(6)
+    n, k = len(demos), demos.n_agents
+    everything = demos.pairs_of_agents()
+    assert everything["obs"].shape == (n * k, *demos.obs.shape[2:])
+    np.testing.assert_array_equal(everything["obs"][k + 1], demos.obs[1, 1])  # row-major: rows, then agents
+    rows = np.arange(n) % 2 == 1
+    some = demos.pairs_of_agents([k - 1], rows=rows)
+    np.testing.assert_array_equal(some["obs"], demos.obs[rows, k - 1])
+    np.testing.assert_array_equal(some["actions"], demos.actions[rows, k - 1])
+    assert len(demos.pairs_of_agents(rows=np.zeros(n, dtype=bool))["obs"]) == 0
+
+
 def test_malformed_arrays_are_rejected():
     obs = np.zeros((10, 3, 4), np.float32)
     with pytest.raises(DemonstrationError, match="lengths differ"):

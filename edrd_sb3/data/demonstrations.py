@@ -8,7 +8,7 @@ and types, space descriptions, expert kind, per-episode returns, the filter used
 import json
 import os
 from dataclasses import dataclass, field
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 from gymnasium import spaces
@@ -63,11 +63,23 @@ class Demonstrations:
     def n_agents(self) -> int:
         return self.obs.shape[1]
 
-    def pairs_of_agents(self, agent_indices: List[int]) -> Dict[str, np.ndarray]:
-        """(obs, action) pairs of the given agents, flattened over time and agents."""
-        obs = self.obs[:, agent_indices].reshape(-1, *self.obs.shape[2:])
-        actions = self.actions[:, agent_indices].reshape(-1, *self.actions.shape[2:])
-        return {"obs": obs, "actions": actions}
+    def pairs_of_agents(
+        self, agent_indices: Optional[Sequence[int]] = None, rows: Optional[np.ndarray] = None
+    ) -> Dict[str, np.ndarray]:
+        """
+        (obs, action) pairs of the given agents in the given rows, flattened over rows, then agents.
+
+        :param agent_indices: the agents to keep (default: all)
+        :param rows: boolean mask or indices of the rows (joint steps) to keep (default: all)
+        :return: ``"obs"`` ``[n_rows * n_agents, *obs_shape]`` and ``"actions"``
+            ``[n_rows * n_agents, *act_shape]``
+        """
+        obs, actions = self.obs, self.actions
+        if rows is not None:
+            obs, actions = obs[rows], actions[rows]
+        if agent_indices is not None:
+            obs, actions = obs[:, agent_indices], actions[:, agent_indices]
+        return {"obs": obs.reshape(-1, *self.obs.shape[2:]), "actions": actions.reshape(-1, *self.actions.shape[2:])}
 
 
 def check_arrays(obs: np.ndarray, actions: np.ndarray, episode: np.ndarray) -> None:

@@ -66,13 +66,6 @@ def split_by_episode(demos: Demonstrations, val_fraction: float, seed: int = 0) 
     return {"train": ~val, "val": val}
 
 
-def _flatten(demos: Demonstrations, rows: np.ndarray) -> Dict[str, np.ndarray]:
-    """(obs, action) pairs of all agents of the selected rows."""
-    obs = demos.obs[rows].reshape(-1, *demos.obs.shape[2:]).astype(np.float32)
-    actions = demos.actions[rows].reshape(-1, *demos.actions.shape[2:])
-    return {"obs": obs, "actions": actions}
-
-
 def seed_normalization(vec_normalize: VecNormalize, demos: Demonstrations) -> None:
     """Fold the demonstrations' observations into ``vec_normalize``'s running observation statistics."""
     if vec_normalize.norm_obs:
@@ -144,7 +137,8 @@ def behavior_clone(
             f"The demonstrations observe {demos.obs.shape[2:]} per agent but the model {model.observation_space.shape}."
         )
     split = split_by_episode(demos, val_fraction, seed)
-    train, val = _flatten(demos, split["train"]), _flatten(demos, split["val"])
+    train, val = demos.pairs_of_agents(rows=split["train"]), demos.pairs_of_agents(rows=split["val"])
+    train["obs"], val["obs"] = train["obs"].astype(np.float32), val["obs"].astype(np.float32)
     if vec_normalize is not None:
         seed_normalization(vec_normalize, demos)
         train["obs"] = vec_normalize.normalize_obs(train["obs"]).astype(np.float32)
