@@ -72,6 +72,24 @@ def test_validation_says_exactly_what_differs(team_env_factory):
         validate_against_env(renamed, venv)
 
 
+def test_validation_duck_types_vec_envs(team_env_factory):
+    """Any env with spaces will do; a ``layout`` anywhere down its ``.venv`` chain adds the agent checks."""
+    from types import SimpleNamespace
+
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from edrd_sb3.data.demonstrations import validate_against_env
+
+    venv, layout = make_vec_env(team_env_factory, n_envs=1)
+    two_agents = Demonstrations(np.zeros((5, 2, 3), np.float32), np.zeros((5, 2), np.int64), np.zeros(5))
+    with pytest.raises(DemonstrationError, match="the demos have 2 agents per step, the env has 3"):
+        validate_against_env(two_agents, VecNormalize(venv))
+    bare = SimpleNamespace(observation_space=venv.observation_space, action_space=venv.action_space)
+    validate_against_env(two_agents, bare)  # no layout: nothing to say about the agents
+    with pytest.raises(DemonstrationError, match="the demos have 2 agents per step, the env has 3"):
+        validate_against_env(two_agents, SimpleNamespace(**vars(bare), venv=SimpleNamespace(layout=layout)))
+
+
 def test_loading_against_the_wrong_env_fails(tmp_path):
     path = save_demonstrations(str(tmp_path / "spread.npz"), collect_demonstrations("spread", 30, progress=False))
     assert len(load_demonstrations(path, env="spread")) == 30

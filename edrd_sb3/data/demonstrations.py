@@ -206,12 +206,29 @@ def load_demonstrations(path: str, env: Any = None) -> Demonstrations:
     return demos
 
 
+def _innermost_layout(venv: Any) -> Any:
+    """The ``layout`` of the innermost env of ``venv``'s chain of ``.venv`` wrappers that has one, or ``None``
+    (duck-typed: the layout :func:`edrd_sb3.make_vec_env` gave its VecEnv, not one a wrapper made up)."""
+    layout = None
+    while venv is not None:
+        layout = getattr(venv, "layout", layout)
+        venv = getattr(venv, "venv", None)
+    return layout
+
+
 def validate_against_env(demos: Demonstrations, env: Any) -> None:
-    """Check ``demos`` against a VecEnv (with a layout), a PettingZoo ParallelEnv or a registry name."""
+    """
+    Check ``demos`` against an env and list every mismatch.
+
+    :param env: a registry name, a PettingZoo ParallelEnv, or a vectorised env: anything with
+        ``observation_space`` and ``action_space`` (per agent), e.g. an SB3 VecEnv; when its chain of
+        ``.venv`` wrappers holds a ``layout`` (a :class:`~edrd_sb3.core.layout.TeamLayout`, as
+        :func:`edrd_sb3.make_vec_env` builds), the agent count and names are checked too
+    :raises DemonstrationError: when the demos do not fit
+    """
     from pettingzoo.utils.env import ParallelEnv
 
     from edrd_sb3.envs.registry import make_parallel_env
-    from edrd_sb3.sb3.vec_env import PettingZooVecEnv, find_wrapper
 
     if isinstance(env, str):
         env = make_parallel_env(env)
@@ -221,8 +238,7 @@ def validate_against_env(demos: Demonstrations, env: Any) -> None:
             demos, env.observation_space(first), env.action_space(first), len(env.possible_agents), env.possible_agents
         )
         return
-    base = find_wrapper(env, PettingZooVecEnv)
-    layout = getattr(base, "layout", None)
+    layout = _innermost_layout(env)
     validate_demonstrations(
         demos,
         env.observation_space,
