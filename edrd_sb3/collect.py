@@ -5,8 +5,8 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from edrd_sb3.data.recorder import collect_demonstrations, run_episode, select_episodes  # noqa: F401  (re-exported)
 from edrd_sb3.data.demonstrations import save_demonstrations
+from edrd_sb3.data.recorder import collect_demonstrations
 from edrd_sb3.zoo.parsing import parse_key_values
 
 

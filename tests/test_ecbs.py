@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from edrd_sb3.envs.formation import FormationEnv
 from edrd_sb3.experts.base import Expert
-from edrd_sb3.envs.grid import bfs_distances
+from edrd_sb3.envs.grid import MOVES, bfs_distances
 from edrd_sb3.experts.ecbs import plan_paths, retime_for_formation, validate_plan
 from edrd_sb3.experts.formation_planner import FormationExpert
 
@@ -186,9 +186,12 @@ def test_expert_interface_replays_and_replans():
     with pytest.raises(RuntimeError, match="reset"):
         expert.act(obs)
     expert.reset(env, obs, seed=2)
-    planned = expert.plan_actions()
-    assert len(planned) == 3 and len(planned[0]) == expert.plan.makespan
-    obs, *_ = env.step(expert.act(obs))
+    paths = expert.plan.paths
+    assert len(paths) == 3 and all(len(path) == expert.plan.makespan + 1 for path in paths)
+    actions = expert.act(obs)
+    for i, agent in enumerate(env.possible_agents):  # the first action is the plan's first move
+        assert tuple(np.add(paths[i][0], MOVES[actions[agent]])) == tuple(paths[i][1])
+    obs, *_ = env.step(actions)
     obs, *_ = env.step({a: 0 for a in env.agents})  # knock the team off its plan: the expert replans
     while env.agents:
         obs, _, _, _, infos = env.step(expert.act(obs))

@@ -10,10 +10,10 @@ from pettingzoo.test import parallel_api_test
 from edrd_sb3.envs import get_env_spec
 from edrd_sb3.envs.formation import (
     PAPER_DEMO_COUNTS,
+    PAPER_MAP_SIZES,
     FormationEnv,
     corner_cells,
     default_formation,
-    demo_count,
 )
 from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.grid import bfs_distances
@@ -48,7 +48,7 @@ def test_registry_names_and_demo_counts():
             spec = get_env_spec(f"formation-{size}-{density}")
             assert spec.default_kwargs["map_size"] == size and spec.expert is not None
             assert str(PAPER_DEMO_COUNTS[size]) in spec.description
-    assert demo_count(32) == 64 and demo_count(512) == 1024
+    assert PAPER_DEMO_COUNTS == {size: 2 * size for size in PAPER_MAP_SIZES}  # paper Table 1: 64 ... 1024
     with pytest.raises(TypeError, match="not_a_kwarg"):
         get_env_spec("formation-32-0.05").make(not_a_kwarg=1)
 

@@ -122,9 +122,7 @@ def test_resolved_config_round_trips_through_yaml(tmp_path):
 
 @pytest.mark.parametrize("env", ["formation-32-0.05", "formation-64-0.15", "formation-128-0.15"])
 def test_formation_zoo_entries_follow_the_paper(env):
-    from edrd_sb3.envs.formation import demo_count
-
     size = int(env.split("-")[1])
     hyperparams = hp.load_hyperparams("ppo", env)
     assert hyperparams["n_steps"] == int(1.5 * size)  # paper Table 7: buffer length 1.5 x map size
-    assert hyperparams["n_demos"] == demo_count(size)  # paper Table 1
+    assert hyperparams["n_demos"] == 2 * size  # paper Table 1: 64 demos on 32x32 ... 1024 on 512x512

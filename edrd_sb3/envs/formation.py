@@ -28,13 +28,6 @@ MAP_POOLS = ("train", "eval")
 _CACHE_BYTES = 64 * 2**20  # per env: generated maps + goal-distance tables kept for re-use
 
 
-def demo_count(map_size: int) -> int:
-    """Number of expert demonstrations the paper used (Table 1) for a map size."""
-    if map_size not in PAPER_DEMO_COUNTS:
-        raise ValueError(f"The paper has no demo count for map_size={map_size}; known: {sorted(PAPER_DEMO_COUNTS)}.")
-    return PAPER_DEMO_COUNTS[map_size]
-
-
 def default_formation(n_agents: int) -> List[Cell]:
     """
     The start cells of ``n_agents`` packed into the corner, as ``(row, col)`` offsets with the

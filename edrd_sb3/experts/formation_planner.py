@@ -1,6 +1,6 @@
 """The ECBS demonstrator of the formation grid world (the paper's grid-world expert, §5.1)."""
 
-from typing import Dict, List, Optional
+from typing import Dict, Optional
 
 from pettingzoo.utils.env import ParallelEnv
 
@@ -91,14 +91,6 @@ class FormationExpert(Expert):
             if agent in observations:
                 actions[agent] = _ACTION_OF_MOVE[move]
         return actions
-
-    def plan_actions(self) -> List[List[int]]:
-        """The whole plan as actions, ``[n_agents][makespan]``."""
-        if self.plan is None:
-            raise RuntimeError("No plan yet: call reset() first.")
-        return [
-            [_ACTION_OF_MOVE[(b[0] - a[0], b[1] - a[1])] for a, b in zip(path[:-1], path[1:])] for path in self.plan.paths
-        ]
 
 
 __all__ = ["FormationExpert"]
