@@ -3,6 +3,7 @@
 import os
 import re
 import runpy
+import shlex
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -27,8 +28,51 @@ def test_readme_example_runs(tmp_path, monkeypatch):
     assert (tmp_path / "ppo_spread_edrd.zip").exists()
 
 
+def _shell_commands(lines) -> list:
+    """The simple commands of shell ``lines`` as token lists (split at ``&&``, comments dropped),
+    ``python -m pip`` / ``python -m pytest`` spelled ``pip`` / ``pytest``."""
+    commands = []
+    for line in lines:
+        for part in line.split("&&"):
+            tokens = shlex.split(part, comments=True)
+            if tokens[:2] == ["python", "-m"] and tokens[2:3] in (["pip"], ["pytest"]):
+                tokens = tokens[2:]
+            if tokens:
+                commands.append(tokens)
+    return commands
+
+
+def _extras(commands) -> list:
+    """The extras of every ``pip install -e .[extras]`` in ``commands``, one sorted list each."""
+    found = []
+    for tokens in commands:
+        if tokens[:3] == ["pip", "install", "-e"]:
+            match = re.fullmatch(r"\.(?:\[(.*)\])?", tokens[3])
+            assert match, f"unexpected editable install target {tokens[3]!r}"
+            found.append(sorted(e.strip() for e in (match.group(1) or "").split(",") if e.strip()))
+    return found
+
+
 def test_readme_commands_match_ci():
+    """The README's test command is what .ci/run executes: the same torch pin, the same extras, and
+    exactly the same pytest command line (so CI cannot pass on a setup the README does not give)."""
     text = open(os.path.join(ROOT, "README.md"), encoding="utf-8").read()
     ci = open(os.path.join(ROOT, ".ci", "run"), encoding="utf-8").read()
-    assert "python -m pytest" in text and "python -m pytest" in ci
+    bash = [line for block in re.findall(r"```bash\n(.*?)```", text, flags=re.S) for line in block.splitlines()]
+    test_lines = [line for line in bash if re.search(r"\bpytest\b", line.split("#")[0])]
+    assert len(test_lines) == 1, f"expected one README test command line, found {test_lines}"
+    readme = _shell_commands(test_lines)
+    ci_commands = _shell_commands(ci.splitlines())
+
+    readme_pytest = [c for c in readme if c[0] == "pytest"]
+    ci_pytest = [c for c in ci_commands if c[0] == "pytest"]
+    assert len(readme_pytest) == 1 and ci_pytest == readme_pytest, (readme_pytest, ci_pytest)
+    assert readme[-1] == readme_pytest[0], "the README's test line should end with the test command"
+
+    readme_extras, ci_extras = _extras(readme), _extras(ci_commands)
+    assert len(readme_extras) == 1 and ci_extras == readme_extras, (readme_extras, ci_extras)
+
+    torch_pin = [c for c in readme if c[:2] == ["pip", "install"] and c[2].startswith("torch")]
+    assert torch_pin and all(c in ci_commands for c in torch_pin), (torch_pin, ci_commands)
+
     assert "python -m edrd_sb3.train --algo ppo --env spread" in text
