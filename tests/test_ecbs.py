@@ -48,25 +48,34 @@ def instances(draw):
     return free, chosen[:n_agents], chosen[n_agents:]
 
 
-@given(instance=instances(), w=st.sampled_from([1.0, 1.3, 2.0]), formation=st.booleans())
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-def test_plans_are_valid_on_random_maps(instance, w, formation):
-    """Whatever comes back is a valid plan; tight instances may instead raise a clear RuntimeError
-    (MAPF is hard in narrow corridors and prioritized planning is incomplete)."""
-    free, starts, goals = instance
-    offsets = [(0, -i) for i in range(len(starts))] if formation else None
-    try:
-        result = plan_paths(
-            free, starts, goals, w=w, max_expansions=5_000, time_limit=0.5, fallback_time_limit=0.5, formation=offsets
-        )
-    except RuntimeError as error:
-        assert "raise the budgets" in str(error)
-        return
-    validate_plan(free, starts, goals, result.paths)  # plan_paths validated too; check independently
-    assert len({len(p) for p in result.paths}) == 1
-    singles = [reference_bfs(free, g)[s] for s, g in zip(starts, goals)]
-    assert result.sum_of_costs >= sum(singles)
-    assert result.method in ("ecbs", "prioritized")
+def test_plans_are_valid_on_random_maps():
+    """Whatever comes back is a valid plan, and nearly every instance gets one; a tight instance may
+    instead raise a clear RuntimeError (MAPF is hard in narrow corridors and prioritized planning is
+    incomplete), but a planner that gave up everywhere fails here."""
+    found = []
+
+    @given(instance=instances(), w=st.sampled_from([1.0, 1.3, 2.0]), formation=st.booleans())
+    @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    def check(instance, w, formation):
+        free, starts, goals = instance
+        offsets = [(0, -i) for i in range(len(starts))] if formation else None
+        try:
+            result = plan_paths(
+                free, starts, goals, w=w, max_expansions=5_000, time_limit=0.5, fallback_time_limit=0.5, formation=offsets
+            )
+        except RuntimeError as error:
+            assert "raise the budgets" in str(error)
+            found.append(False)
+            return
+        validate_plan(free, starts, goals, result.paths)  # plan_paths validated too; check independently
+        assert len({len(p) for p in result.paths}) == 1
+        singles = [reference_bfs(free, g)[s] for s, g in zip(starts, goals)]
+        assert result.sum_of_costs >= sum(singles)
+        assert result.method in ("ecbs", "prioritized")
+        found.append(True)
+
+    check()
+    assert found and sum(found) >= 0.9 * len(found), f"plans found for only {sum(found)} of {len(found)} instances"
 
 
 def test_ecbs_solves_roomy_random_maps():

@@ -201,7 +201,7 @@ def test_map_index_option_and_pickle():
     assert env.map_index == 7 and (env.obstacles == env.pool_map(7)).all()
     step(env, DOWN, DOWN, DOWN)
     clone = pickle.loads(pickle.dumps(env))
-    assert clone._cache == {} or len(clone._cache) == 0
+    assert len(env._cache) > 0 and len(clone._cache) == 0  # the maps are not shipped, only regenerated
     for e in (env, clone):
         e.reset(seed=4)
     assert env.map_index == clone.map_index

@@ -45,10 +45,25 @@ def test_team_mode_leaves_rewards_untouched(team_env_factory):
 
 
 def test_gail_mode_ignores_the_team_reward(team_env_factory):
-    venv = edrd_env(team_env_factory, mode="gail")
-    venv.reset()
-    _, rewards, _, _ = step_all(venv)
-    assert (rewards > 0).all()  # -log(1 - D) > 0 whatever R
+    class ShiftedTeamEnv(team_env_factory):
+        """The same observations, a team reward 5 higher."""
+
+        def step(self, actions):
+            obs, rewards, terms, truncs, infos = super().step(actions)
+            return obs, {a: r + 5.0 for a, r in rewards.items()}, terms, truncs, infos
+
+    plain = edrd_env(team_env_factory, mode="gail")
+    shifted = EDRDRewardWrapper(
+        make_vec_env(ShiftedTeamEnv, n_envs=4, seed=0)[0], make_demos(), mode="gail", discriminator=plain.discriminator
+    )
+    plain.reset(), shifted.reset()
+    actions = np.random.default_rng(0).integers(0, 3, (7, plain.num_envs))
+    for step_actions in actions:  # crosses an episode boundary
+        _, rewards, _, infos = plain.step(step_actions)
+        _, shifted_rewards, _, shifted_infos = shifted.step(step_actions)
+        assert [i["team_reward"] + 5.0 for i in infos] == [i["team_reward"] for i in shifted_infos]  # R differs
+        np.testing.assert_array_equal(rewards, shifted_rewards)  # the rewards do not
+        assert (rewards > 0).all()  # -log(1 - D) > 0 whatever R
 
 
 def test_pairs_are_the_observation_before_the_action(team_env_factory):
