@@ -111,7 +111,7 @@ def test_following_is_not_a_collision():
 
 def test_hand_computed_episode_metrics():
     # Goals (3, 1), (3, 0), (4, 1); formation centred offsets (-1/3, 1/3), (-1/3, -2/3), (2/3, 1/3).
-    env = tiny_env([(2, 1), (2, 0), (3, 2)], reward="R1", formation_coef=0.5)
+    env = tiny_env([(2, 1), (2, 0), (3, 2)], reward_preset="R1", formation_coef=0.5)
     loss1, loss2 = 4 * math.sqrt(2) / 9, 4 / 9  # worked out by hand from the slot definition
     _, rew, term, _, info = step(env, DOWN, DOWN, STAY)  # distances (1, 1, 2) -> (0, 0, 2)
     assert not any(term.values()) and info == {a: {} for a in AGENTS}
@@ -134,17 +134,17 @@ def test_hand_computed_episode_metrics():
     [("R0", 1.0 + 10.0), ("R1", 1.0 + 10.0), ("R2", 10.0), ("R3", 10.0)],  # in formation: no loss
 )
 def test_reward_presets_at_the_goal(preset, expected):
-    env = tiny_env([(2, 1), (2, 0), (3, 1)], reward=preset)
+    env = tiny_env([(2, 1), (2, 0), (3, 1)], reward_preset=preset)
     _, rew, term, _, info = step(env, DOWN, DOWN, DOWN)
     assert all(term.values()) and info["agent_0"]["success"] == 1.0
     assert all(r == pytest.approx(expected) for r in rew.values())
 
 
 def test_sparse_rewards_are_zero_on_the_way():
-    env = tiny_env([(0, 4), (0, 3), (1, 4)], reward="R2")
+    env = tiny_env([(0, 4), (0, 3), (1, 4)], reward_preset="R2")
     _, rew, _, _, _ = step(env, DOWN, DOWN, DOWN)
     assert set(rew.values()) == {0.0}
-    env = tiny_env([(0, 4), (0, 3), (1, 4)], reward="R3", formation_coef=2.0)
+    env = tiny_env([(0, 4), (0, 3), (1, 4)], reward_preset="R3", formation_coef=2.0)
     _, rew, _, _, _ = step(env, DOWN, STAY, STAY)  # out of formation -> penalised
     assert rew["agent_0"] < 0
 
@@ -214,7 +214,7 @@ def test_map_index_option_and_pickle():
     [
         (dict(obstacle_density=0.1), r"0\.05, 0\.15"),
         (dict(map_size=100), "32, 64, 128, 256, 512"),
-        (dict(reward="R9"), "'R0', 'R1', 'R2', 'R3'"),
+        (dict(reward_preset="R9"), "'R0', 'R1', 'R2', 'R3'"),
         (dict(map_pool="test"), "'train', 'eval'"),
         (dict(view_size=8), "odd"),
         (dict(map_size=32, formation=[(0, 0), (0, -20), (1, 0)]), "too small for a formation"),

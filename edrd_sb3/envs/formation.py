@@ -127,7 +127,7 @@ class FormationEnv(ParallelEnv):
     :param max_steps: truncation time; default ``4 * map_size`` (the expert needs about ``2 * map_size``)
     :param formation: ``(row, col)`` offset of each agent in the formation (any origin); default
         :func:`default_formation`, the L of the three start cells
-    :param reward: reward preset, one of ``"R0"``, ``"R1"``, ``"R2"``, ``"R3"``
+    :param reward_preset: team reward preset, one of ``"R0"``, ``"R1"``, ``"R2"``, ``"R3"``
     :param n_maps: number of maps in the pool
     :param map_pool: ``"train"`` or ``"eval"`` (held-out maps)
     :param seed: seed of the map pools (and of the map choice until ``reset`` gets a seed)
@@ -151,7 +151,7 @@ class FormationEnv(ParallelEnv):
         view_size: int = 9,
         max_steps: Optional[int] = None,
         formation: Optional[Sequence[Cell]] = None,
-        reward: str = "R0",
+        reward_preset: str = "R0",
         n_maps: int = 100,
         map_pool: str = "train",
         seed: int = 0,
@@ -182,8 +182,8 @@ class FormationEnv(ParallelEnv):
                 raise ValueError("maps= must be a non-empty list of 2-D obstacle grids of one shape.")
             self._height, self._width = maps[0].shape
             n_maps = len(maps)
-        if reward not in REWARD_PRESETS:
-            raise ValueError(f"Unknown reward preset {reward!r}; use one of {REWARD_PRESETS}.")
+        if reward_preset not in REWARD_PRESETS:
+            raise ValueError(f"Unknown reward_preset {reward_preset!r}; use one of {REWARD_PRESETS}.")
         if map_pool not in MAP_POOLS:
             raise ValueError(f"Unknown map_pool {map_pool!r}; use one of {MAP_POOLS}.")
         if n_agents < 1:
@@ -219,7 +219,7 @@ class FormationEnv(ParallelEnv):
         if self.max_steps < 1:
             raise ValueError(f"max_steps must be >= 1, got {max_steps}.")
         self.formation = np.array(formation, dtype=np.float64)
-        self.reward_preset = reward
+        self.reward_preset = reward_preset
         self.n_maps = int(n_maps)
         self.map_pool = map_pool
         self.map_seed = int(seed)
@@ -494,7 +494,7 @@ _DEFAULTS = dict(
     view_size=9,
     max_steps=None,
     formation=None,
-    reward="R0",
+    reward_preset="R0",
     n_maps=100,
     map_pool="train",
     seed=0,
