@@ -1,7 +1,10 @@
-"""Experts that produce demonstrations: scripted MPE controllers, a MAPF planner, saved SB3 policies."""
+"""Experts that produce demonstrations: scripted MPE controllers and a MAPF planner for the grid.
+
+The expert that replays a saved SB3 policy sits one layer up, with the SB3 glue:
+:class:`edrd_sb3.sb3.policy_expert.SB3PolicyExpert`.
+"""
 
 from edrd_sb3.experts.base import Expert
 from edrd_sb3.experts.mpe_controllers import CommunicationExpert, SpreadExpert
-from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 
-__all__ = ["CommunicationExpert", "Expert", "SB3PolicyExpert", "SpreadExpert"]
+__all__ = ["CommunicationExpert", "Expert", "SpreadExpert"]
