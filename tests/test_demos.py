@@ -26,6 +26,19 @@ def test_round_trip_without_pickle(tmp_path):
         assert json.loads(str(data["meta"]))["package_version"]
 
 
+def test_pairs_of_agents_selects_agents_and_rows():
+    demos = make_demos(6)
+    n, k = len(demos), demos.n_agents
+    everything = demos.pairs_of_agents()
+    assert everything["obs"].shape == (n * k, *demos.obs.shape[2:])
+    np.testing.assert_array_equal(everything["obs"][k + 1], demos.obs[1, 1])  # row-major: rows, then agents
+    rows = np.arange(n) % 2 == 1
+    some = demos.pairs_of_agents([k - 1], rows=rows)
+    np.testing.assert_array_equal(some["obs"], demos.obs[rows, k - 1])
+    np.testing.assert_array_equal(some["actions"], demos.actions[rows, k - 1])
+    assert len(demos.pairs_of_agents(rows=np.zeros(n, dtype=bool))["obs"]) == 0
+
+
 def test_malformed_arrays_are_rejected():
     obs = np.zeros((10, 3, 4), np.float32)
     with pytest.raises(DemonstrationError, match="lengths differ"):
@@ -57,6 +70,24 @@ def test_validation_says_exactly_what_differs(team_env_factory):
     renamed.meta["agent_names"] = ["a", "b", "c"]
     with pytest.raises(DemonstrationError, match="agent names differ"):
         validate_against_env(renamed, venv)
+
+
+def test_validation_duck_types_vec_envs(team_env_factory):
+    """Any env with spaces will do; a ``layout`` anywhere down its ``.venv`` chain adds the agent checks."""
+    from types import SimpleNamespace
+
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from edrd_sb3.data.demonstrations import validate_against_env
+
+    venv, layout = make_vec_env(team_env_factory, n_envs=1)
+    two_agents = Demonstrations(np.zeros((5, 2, 3), np.float32), np.zeros((5, 2), np.int64), np.zeros(5))
+    with pytest.raises(DemonstrationError, match="the demos have 2 agents per step, the env has 3"):
+        validate_against_env(two_agents, VecNormalize(venv))
+    bare = SimpleNamespace(observation_space=venv.observation_space, action_space=venv.action_space)
+    validate_against_env(two_agents, bare)  # no layout: nothing to say about the agents
+    with pytest.raises(DemonstrationError, match="the demos have 2 agents per step, the env has 3"):
+        validate_against_env(two_agents, SimpleNamespace(**vars(bare), venv=SimpleNamespace(layout=layout)))
 
 
 def test_loading_against_the_wrong_env_fails(tmp_path):

@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 
 from edrd_sb3.envs.formation import FormationEnv
 from edrd_sb3.experts.base import Expert
-from edrd_sb3.experts.ecbs import bfs_distances, plan_paths, retime_for_formation, validate_plan
+from edrd_sb3.envs.grid import MOVES, bfs_distances
+from edrd_sb3.experts.ecbs import plan_paths, retime_for_formation, validate_plan
 from edrd_sb3.experts.formation_planner import FormationExpert
 
 
@@ -47,25 +48,34 @@ def instances(draw):
     return free, chosen[:n_agents], chosen[n_agents:]
 
 
-@given(instance=instances(), w=st.sampled_from([1.0, 1.3, 2.0]), formation=st.booleans())
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-def test_plans_are_valid_on_random_maps(instance, w, formation):
-    """Whatever comes back is a valid plan; tight instances may instead raise a clear RuntimeError
-    (MAPF is hard in narrow corridors and prioritized planning is incomplete)."""
-    free, starts, goals = instance
-    offsets = [(0, -i) for i in range(len(starts))] if formation else None
-    try:
-        result = plan_paths(
-            free, starts, goals, w=w, max_expansions=5_000, time_limit=0.5, fallback_time_limit=0.5, formation=offsets
-        )
-    except RuntimeError as error:
-        assert "raise the budgets" in str(error)
-        return
-    validate_plan(free, starts, goals, result.paths)  # plan_paths validated too; check independently
-    assert len({len(p) for p in result.paths}) == 1
-    singles = [reference_bfs(free, g)[s] for s, g in zip(starts, goals)]
-    assert result.sum_of_costs >= sum(singles)
-    assert result.method in ("ecbs", "prioritized")
+def test_plans_are_valid_on_random_maps():
+    """Whatever comes back is a valid plan, and nearly every instance gets one; a tight instance may
+    instead raise a clear RuntimeError (MAPF is hard in narrow corridors and prioritized planning is
+    incomplete), but a planner that gave up everywhere fails here."""
+    found = []
+
+    @given(instance=instances(), w=st.sampled_from([1.0, 1.3, 2.0]), formation=st.booleans())
+    @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    def check(instance, w, formation):
+        free, starts, goals = instance
+        offsets = [(0, -i) for i in range(len(starts))] if formation else None
+        try:
+            result = plan_paths(
+                free, starts, goals, w=w, max_expansions=5_000, time_limit=0.5, fallback_time_limit=0.5, formation=offsets
+            )
+        except RuntimeError as error:
+            assert "raise the budgets" in str(error)
+            found.append(False)
+            return
+        validate_plan(free, starts, goals, result.paths)  # plan_paths validated too; check independently
+        assert len({len(p) for p in result.paths}) == 1
+        singles = [reference_bfs(free, g)[s] for s, g in zip(starts, goals)]
+        assert result.sum_of_costs >= sum(singles)
+        assert result.method in ("ecbs", "prioritized")
+        found.append(True)
+
+    check()
+    assert found and sum(found) >= 0.9 * len(found), f"plans found for only {sum(found)} of {len(found)} instances"
 
 
 def test_ecbs_solves_roomy_random_maps():
@@ -185,9 +195,12 @@ def test_expert_interface_replays_and_replans():
     with pytest.raises(RuntimeError, match="reset"):
         expert.act(obs)
     expert.reset(env, obs, seed=2)
-    planned = expert.plan_actions()
-    assert len(planned) == 3 and len(planned[0]) == expert.plan.makespan
-    obs, *_ = env.step(expert.act(obs))
+    paths = expert.plan.paths
+    assert len(paths) == 3 and all(len(path) == expert.plan.makespan + 1 for path in paths)
+    actions = expert.act(obs)
+    for i, agent in enumerate(env.possible_agents):  # the first action is the plan's first move
+        assert tuple(np.add(paths[i][0], MOVES[actions[agent]])) == tuple(paths[i][1])
+    obs, *_ = env.step(actions)
     obs, *_ = env.step({a: 0 for a in env.agents})  # knock the team off its plan: the expert replans
     while env.agents:
         obs, _, _, _, infos = env.step(expert.act(obs))

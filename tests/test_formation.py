@@ -10,13 +10,14 @@ from pettingzoo.test import parallel_api_test
 from edrd_sb3.envs import get_env_spec
 from edrd_sb3.envs.formation import (
     PAPER_DEMO_COUNTS,
+    PAPER_MAP_SIZES,
     FormationEnv,
     corner_cells,
     default_formation,
-    demo_count,
 )
-from edrd_sb3.experts.ecbs import bfs_distances
-from edrd_sb3.experts.formation_planner import run_expert_episode
+from edrd_sb3.data.recorder import run_episode
+from edrd_sb3.envs.grid import bfs_distances
+from edrd_sb3.experts.formation_planner import FormationExpert
 
 STAY, UP, DOWN, LEFT, RIGHT = range(5)
 AGENTS = ["agent_0", "agent_1", "agent_2"]
@@ -47,7 +48,7 @@ def test_registry_names_and_demo_counts():
             spec = get_env_spec(f"formation-{size}-{density}")
             assert spec.default_kwargs["map_size"] == size and spec.expert is not None
             assert str(PAPER_DEMO_COUNTS[size]) in spec.description
-    assert demo_count(32) == 64 and demo_count(512) == 1024
+    assert PAPER_DEMO_COUNTS == {size: 2 * size for size in PAPER_MAP_SIZES}  # paper Table 1: 64 ... 1024
     with pytest.raises(TypeError, match="not_a_kwarg"):
         get_env_spec("formation-32-0.05").make(not_a_kwarg=1)
 
@@ -110,7 +111,7 @@ def test_following_is_not_a_collision():
 
 def test_hand_computed_episode_metrics():
     # Goals (3, 1), (3, 0), (4, 1); formation centred offsets (-1/3, 1/3), (-1/3, -2/3), (2/3, 1/3).
-    env = tiny_env([(2, 1), (2, 0), (3, 2)], reward="R1", formation_coef=0.5)
+    env = tiny_env([(2, 1), (2, 0), (3, 2)], reward_preset="R1", formation_coef=0.5)
     loss1, loss2 = 4 * math.sqrt(2) / 9, 4 / 9  # worked out by hand from the slot definition
     _, rew, term, _, info = step(env, DOWN, DOWN, STAY)  # distances (1, 1, 2) -> (0, 0, 2)
     assert not any(term.values()) and info == {a: {} for a in AGENTS}
@@ -133,17 +134,17 @@ def test_hand_computed_episode_metrics():
     [("R0", 1.0 + 10.0), ("R1", 1.0 + 10.0), ("R2", 10.0), ("R3", 10.0)],  # in formation: no loss
 )
 def test_reward_presets_at_the_goal(preset, expected):
-    env = tiny_env([(2, 1), (2, 0), (3, 1)], reward=preset)
+    env = tiny_env([(2, 1), (2, 0), (3, 1)], reward_preset=preset)
     _, rew, term, _, info = step(env, DOWN, DOWN, DOWN)
     assert all(term.values()) and info["agent_0"]["success"] == 1.0
     assert all(r == pytest.approx(expected) for r in rew.values())
 
 
 def test_sparse_rewards_are_zero_on_the_way():
-    env = tiny_env([(0, 4), (0, 3), (1, 4)], reward="R2")
+    env = tiny_env([(0, 4), (0, 3), (1, 4)], reward_preset="R2")
     _, rew, _, _, _ = step(env, DOWN, DOWN, DOWN)
     assert set(rew.values()) == {0.0}
-    env = tiny_env([(0, 4), (0, 3), (1, 4)], reward="R3", formation_coef=2.0)
+    env = tiny_env([(0, 4), (0, 3), (1, 4)], reward_preset="R3", formation_coef=2.0)
     _, rew, _, _, _ = step(env, DOWN, STAY, STAY)  # out of formation -> penalised
     assert rew["agent_0"] < 0
 
@@ -200,7 +201,7 @@ def test_map_index_option_and_pickle():
     assert env.map_index == 7 and (env.obstacles == env.pool_map(7)).all()
     step(env, DOWN, DOWN, DOWN)
     clone = pickle.loads(pickle.dumps(env))
-    assert clone._cache == {} or len(clone._cache) == 0
+    assert len(env._cache) > 0 and len(clone._cache) == 0  # the maps are not shipped, only regenerated
     for e in (env, clone):
         e.reset(seed=4)
     assert env.map_index == clone.map_index
@@ -213,7 +214,7 @@ def test_map_index_option_and_pickle():
     [
         (dict(obstacle_density=0.1), r"0\.05, 0\.15"),
         (dict(map_size=100), "32, 64, 128, 256, 512"),
-        (dict(reward="R9"), "'R0', 'R1', 'R2', 'R3'"),
+        (dict(reward_preset="R9"), "'R0', 'R1', 'R2', 'R3'"),
         (dict(map_pool="test"), "'train', 'eval'"),
         (dict(view_size=8), "odd"),
         (dict(map_size=32, formation=[(0, 0), (0, -20), (1, 0)]), "too small for a formation"),
@@ -265,7 +266,8 @@ def test_supersuit_vec_env():
 @pytest.mark.parametrize("density", [0.05, 0.15])
 def test_expert_reaches_the_goal_on_32x32(density):
     env = FormationEnv(map_size=32, obstacle_density=density)
+    expert = FormationExpert(env)
     for seed in range(5):
-        info = run_expert_episode(env, seed=seed)
+        info = run_episode(env, expert, seed)["infos"]["agent_0"]
         assert info["success"] == 1.0 and info["collision"] == 0.0
         assert info["makespan"] <= 2 * 32

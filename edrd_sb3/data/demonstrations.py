@@ -8,7 +8,7 @@ and types, space descriptions, expert kind, per-episode returns, the filter used
 import json
 import os
 from dataclasses import dataclass, field
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 from gymnasium import spaces
@@ -63,11 +63,23 @@ class Demonstrations:
     def n_agents(self) -> int:
         return self.obs.shape[1]
 
-    def pairs_of_agents(self, agent_indices: List[int]) -> Dict[str, np.ndarray]:
-        """(obs, action) pairs of the given agents, flattened over time and agents."""
-        obs = self.obs[:, agent_indices].reshape(-1, *self.obs.shape[2:])
-        actions = self.actions[:, agent_indices].reshape(-1, *self.actions.shape[2:])
-        return {"obs": obs, "actions": actions}
+    def pairs_of_agents(
+        self, agent_indices: Optional[Sequence[int]] = None, rows: Optional[np.ndarray] = None
+    ) -> Dict[str, np.ndarray]:
+        """
+        (obs, action) pairs of the given agents in the given rows, flattened over rows, then agents.
+
+        :param agent_indices: the agents to keep (default: all)
+        :param rows: boolean mask or indices of the rows (joint steps) to keep (default: all)
+        :return: ``"obs"`` ``[n_rows * n_agents, *obs_shape]`` and ``"actions"``
+            ``[n_rows * n_agents, *act_shape]``
+        """
+        obs, actions = self.obs, self.actions
+        if rows is not None:
+            obs, actions = obs[rows], actions[rows]
+        if agent_indices is not None:
+            obs, actions = obs[:, agent_indices], actions[:, agent_indices]
+        return {"obs": obs.reshape(-1, *self.obs.shape[2:]), "actions": actions.reshape(-1, *self.actions.shape[2:])}
 
 
 def check_arrays(obs: np.ndarray, actions: np.ndarray, episode: np.ndarray) -> None:
@@ -194,12 +206,29 @@ def load_demonstrations(path: str, env: Any = None) -> Demonstrations:
     return demos
 
 
+def _innermost_layout(venv: Any) -> Any:
+    """The ``layout`` of the innermost env of ``venv``'s chain of ``.venv`` wrappers that has one, or ``None``
+    (duck-typed: the layout :func:`edrd_sb3.make_vec_env` gave its VecEnv, not one a wrapper made up)."""
+    layout = None
+    while venv is not None:
+        layout = getattr(venv, "layout", layout)
+        venv = getattr(venv, "venv", None)
+    return layout
+
+
 def validate_against_env(demos: Demonstrations, env: Any) -> None:
-    """Check ``demos`` against a VecEnv (with a layout), a PettingZoo ParallelEnv or a registry name."""
+    """
+    Check ``demos`` against an env and list every mismatch.
+
+    :param env: a registry name, a PettingZoo ParallelEnv, or a vectorised env: anything with
+        ``observation_space`` and ``action_space`` (per agent), e.g. an SB3 VecEnv; when its chain of
+        ``.venv`` wrappers holds a ``layout`` (a :class:`~edrd_sb3.core.layout.TeamLayout`, as
+        :func:`edrd_sb3.make_vec_env` builds), the agent count and names are checked too
+    :raises DemonstrationError: when the demos do not fit
+    """
     from pettingzoo.utils.env import ParallelEnv
 
     from edrd_sb3.envs.registry import make_parallel_env
-    from edrd_sb3.sb3.vec_env import PettingZooVecEnv, find_wrapper
 
     if isinstance(env, str):
         env = make_parallel_env(env)
@@ -209,8 +238,7 @@ def validate_against_env(demos: Demonstrations, env: Any) -> None:
             demos, env.observation_space(first), env.action_space(first), len(env.possible_agents), env.possible_agents
         )
         return
-    base = find_wrapper(env, PettingZooVecEnv)
-    layout = getattr(base, "layout", None)
+    layout = _innermost_layout(env)
     validate_demonstrations(
         demos,
         env.observation_space,

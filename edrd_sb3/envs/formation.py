@@ -15,10 +15,8 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo.utils.env import ParallelEnv
 
+from edrd_sb3.envs.grid import MOVES, Cell, bfs_distances_many
 from edrd_sb3.envs.registry import EnvSpec, register_env
-from edrd_sb3.experts.ecbs import MOVES, bfs_distances_many
-
-Cell = Tuple[int, int]
 
 PAPER_MAP_SIZES = (32, 64, 128, 256, 512)
 PAPER_DENSITIES = (0.05, 0.15)
@@ -28,13 +26,6 @@ REWARD_PRESETS = ("R0", "R1", "R2", "R3")
 MAP_POOLS = ("train", "eval")
 
 _CACHE_BYTES = 64 * 2**20  # per env: generated maps + goal-distance tables kept for re-use
-
-
-def demo_count(map_size: int) -> int:
-    """Number of expert demonstrations the paper used (Table 1) for a map size."""
-    if map_size not in PAPER_DEMO_COUNTS:
-        raise ValueError(f"The paper has no demo count for map_size={map_size}; known: {sorted(PAPER_DEMO_COUNTS)}.")
-    return PAPER_DEMO_COUNTS[map_size]
 
 
 def default_formation(n_agents: int) -> List[Cell]:
@@ -136,7 +127,7 @@ class FormationEnv(ParallelEnv):
     :param max_steps: truncation time; default ``4 * map_size`` (the expert needs about ``2 * map_size``)
     :param formation: ``(row, col)`` offset of each agent in the formation (any origin); default
         :func:`default_formation`, the L of the three start cells
-    :param reward: reward preset, one of ``"R0"``, ``"R1"``, ``"R2"``, ``"R3"``
+    :param reward_preset: team reward preset, one of ``"R0"``, ``"R1"``, ``"R2"``, ``"R3"``
     :param n_maps: number of maps in the pool
     :param map_pool: ``"train"`` or ``"eval"`` (held-out maps)
     :param seed: seed of the map pools (and of the map choice until ``reset`` gets a seed)
@@ -160,7 +151,7 @@ class FormationEnv(ParallelEnv):
         view_size: int = 9,
         max_steps: Optional[int] = None,
         formation: Optional[Sequence[Cell]] = None,
-        reward: str = "R0",
+        reward_preset: str = "R0",
         n_maps: int = 100,
         map_pool: str = "train",
         seed: int = 0,
@@ -191,8 +182,8 @@ class FormationEnv(ParallelEnv):
                 raise ValueError("maps= must be a non-empty list of 2-D obstacle grids of one shape.")
             self._height, self._width = maps[0].shape
             n_maps = len(maps)
-        if reward not in REWARD_PRESETS:
-            raise ValueError(f"Unknown reward preset {reward!r}; use one of {REWARD_PRESETS}.")
+        if reward_preset not in REWARD_PRESETS:
+            raise ValueError(f"Unknown reward_preset {reward_preset!r}; use one of {REWARD_PRESETS}.")
         if map_pool not in MAP_POOLS:
             raise ValueError(f"Unknown map_pool {map_pool!r}; use one of {MAP_POOLS}.")
         if n_agents < 1:
@@ -228,7 +219,7 @@ class FormationEnv(ParallelEnv):
         if self.max_steps < 1:
             raise ValueError(f"max_steps must be >= 1, got {max_steps}.")
         self.formation = np.array(formation, dtype=np.float64)
-        self.reward_preset = reward
+        self.reward_preset = reward_preset
         self.n_maps = int(n_maps)
         self.map_pool = map_pool
         self.map_seed = int(seed)
@@ -498,18 +489,12 @@ def formation_metrics(env: ParallelEnv) -> Dict[str, float]:
     return env.unwrapped.episode_metrics()
 
 
-def _formation_expert(env: ParallelEnv):
-    from edrd_sb3.experts.formation_planner import FormationExpert
-
-    return FormationExpert(env)
-
-
 _DEFAULTS = dict(
     n_agents=3,
     view_size=9,
     max_steps=None,
     formation=None,
-    reward="R0",
+    reward_preset="R0",
     n_maps=100,
     map_pool="train",
     seed=0,
@@ -529,7 +514,7 @@ for _size in PAPER_MAP_SIZES:
                 name=f"formation-{_size}-{_density}",
                 factory=FormationEnv,
                 default_kwargs=dict(map_size=_size, obstacle_density=_density, **_DEFAULTS),
-                expert=_formation_expert,
+                expert="edrd_sb3.experts.formation_planner:FormationExpert",
                 episode_metrics=formation_metrics,
                 description=(
                     f"Formation grid world {_size}x{_size}, obstacle density {_density}, 3 agents, ECBS expert; "

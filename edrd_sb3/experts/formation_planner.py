@@ -1,11 +1,12 @@
 """The ECBS demonstrator of the formation grid world (the paper's grid-world expert, §5.1)."""
 
-from typing import Dict, List, Optional
+from typing import Dict, Optional
 
 from pettingzoo.utils.env import ParallelEnv
 
 from edrd_sb3.experts.base import Actions, Expert, Observations
-from edrd_sb3.experts.ecbs import MOVES, PlanResult, plan_paths
+from edrd_sb3.envs.grid import MOVES
+from edrd_sb3.experts.ecbs import PlanResult, plan_paths
 
 _ACTION_OF_MOVE = {move: action for action, move in enumerate(MOVES)}
 
@@ -91,25 +92,5 @@ class FormationExpert(Expert):
                 actions[agent] = _ACTION_OF_MOVE[move]
         return actions
 
-    def plan_actions(self) -> List[List[int]]:
-        """The whole plan as actions, ``[n_agents][makespan]``."""
-        if self.plan is None:
-            raise RuntimeError("No plan yet: call reset() first.")
-        return [
-            [_ACTION_OF_MOVE[(b[0] - a[0], b[1] - a[1])] for a, b in zip(path[:-1], path[1:])] for path in self.plan.paths
-        ]
 
-
-def run_expert_episode(env: ParallelEnv, seed: Optional[int] = None, **expert_kwargs) -> Dict[str, float]:
-    """Play one episode of ``env`` with a :class:`FormationExpert`; returns the episode's final info."""
-    obs, _ = env.reset(seed=seed)
-    expert = FormationExpert(env, **expert_kwargs)
-    expert.reset(env, obs, seed)
-    info: Dict[str, float] = {}
-    while env.agents:
-        obs, _, _, _, infos = env.step(expert.act(obs))
-        info = next(iter(infos.values()))
-    return info
-
-
-__all__ = ["FormationExpert", "run_expert_episode"]
+__all__ = ["FormationExpert"]
