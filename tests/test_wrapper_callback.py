@@ -69,7 +69,7 @@ def test_gail_mode_ignores_the_team_reward(team_env_factory):
 
     plain = edrd_env(team_env_factory, mode="gail")
     shifted = EDRDRewardWrapper(
-        make_vec_env(ShiftedTeamEnv, n_envs=4, seed=0)[0], make_demos(), mode="gail", discriminator=plain.discriminator
+        make_vec_env(ShiftedTeamEnv, n_envs=4, seed=0)[0], mode="gail", reward_model=plain.reward_model
     )
     plain.reset(), shifted.reset()
     actions = np.random.default_rng(0).integers(0, 3, (7, plain.num_envs))

@@ -51,7 +51,7 @@ def normalize_weights(scores: np.ndarray, active: Optional[np.ndarray] = None) -
 def reward_shares(
     d: np.ndarray,
     team_reward: np.ndarray,
-    sign_aware: bool = True,
+    sign_aware: bool,
     active: Optional[np.ndarray] = None,
     eps: float = DEFAULT_EPS,
 ) -> np.ndarray:
@@ -75,7 +75,7 @@ def reward_shares(
 def decompose_rewards(
     d: np.ndarray,
     team_reward: np.ndarray,
-    sign_aware: bool = True,
+    sign_aware: bool,
     bonus_coef: float = 0.0,
     active: Optional[np.ndarray] = None,
     eps: float = DEFAULT_EPS,

@@ -9,6 +9,7 @@ rewards of a step, summed over the episode (see :func:`edrd_sb3.data.recorder.ru
 """
 
 import numbers
+import os
 from typing import Any, Dict, List, Optional, Union
 
 import numpy as np
@@ -23,7 +24,6 @@ from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
 from edrd_sb3.sb3.policies import frozen_vecnormalize
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
-from edrd_sb3.zoo.runs import RunPaths
 
 # Episode seeds. A run with --seed s collects its demonstrations from episodes s, s + 1, ... and
 # its env copies start from the same seeds; evaluations use blocks far from those, so a cloned
@@ -31,6 +31,11 @@ from edrd_sb3.zoo.runs import RunPaths
 # held-out episodes gave -31 for the same spread model).
 TEST_SEED_OFFSET = 10_000  # final evaluation of train, and evaluate's default
 EVAL_SEED_OFFSET = 20_000  # periodic evaluations that choose best_model.zip
+
+# Files TeamEvalCallback writes (edrd_sb3.zoo.runs.RunPaths names them from these).
+EVALUATIONS_FILE = "evaluations.npz"
+BEST_MODEL_FILE = "best_model.zip"
+BEST_VECNORMALIZE_FILE = "best_model_vecnormalize.pkl"
 
 TEAM_RETURN = "team_return"
 EP_LENGTH = "ep_length"
@@ -249,9 +254,11 @@ class TeamEvalCallback(BaseCallback):
         self.eval_freq = int(eval_freq)
         self.deterministic = deterministic
         self.seed = seed
-        name = eval_env if isinstance(eval_env, str) else "env"
-        self.log_paths = RunPaths(log_path, name) if log_path is not None else None
-        self.best_paths = RunPaths(best_model_save_path, name) if best_model_save_path is not None else None
+        self.evaluations_path = None if log_path is None else os.path.join(log_path, EVALUATIONS_FILE)
+        self.best_model_path = None if best_model_save_path is None else os.path.join(best_model_save_path, BEST_MODEL_FILE)
+        self.best_vecnormalize_path = (
+            None if best_model_save_path is None else os.path.join(best_model_save_path, BEST_VECNORMALIZE_FILE)
+        )
         self.best_mean_reward = -np.inf
         self.last_mean_reward = -np.inf
         self.last_eval_timesteps = 0
@@ -308,15 +315,15 @@ class TeamEvalCallback(BaseCallback):
             )
         if mean_return > self.best_mean_reward:
             self.best_mean_reward = mean_return
-            if self.best_paths is not None:
-                with atomic_path(self.best_paths.best_model, suffix=".zip") as tmp:
+            if self.best_model_path is not None:
+                with atomic_path(self.best_model_path, suffix=".zip") as tmp:
                     self.model.save(tmp)
                 vecnormalize = self.model.get_vec_normalize_env()
                 if vecnormalize is not None:
-                    with atomic_path(self.best_paths.best_vecnormalize, suffix=".pkl") as tmp:
+                    with atomic_path(self.best_vecnormalize_path, suffix=".pkl") as tmp:
                         vecnormalize.save(tmp)
                 if self.verbose >= 1:
-                    print(f"New best mean team return; saved {self.best_paths.best_model}")
+                    print(f"New best mean team return; saved {self.best_model_path}")
         self.logger.record("time/total_timesteps", self.num_timesteps, exclude="tensorboard")
         self.logger.dump(self.num_timesteps)
         return results
@@ -330,7 +337,7 @@ class TeamEvalCallback(BaseCallback):
         for name in set(self.evaluations_metrics) | set(metrics):
             history = self.evaluations_metrics.setdefault(name, [nan_row] * n_before)
             history.append(metrics.get(name, nan_row))
-        if self.log_paths is None:
+        if self.evaluations_path is None:
             return
         arrays = {
             "timesteps": np.asarray(self.evaluations_timesteps, dtype=np.int64),
@@ -338,7 +345,7 @@ class TeamEvalCallback(BaseCallback):
             "ep_lengths": np.stack(self.evaluations_length),
         }
         arrays.update({f"metric_{name}": np.stack(rows) for name, rows in self.evaluations_metrics.items()})
-        with atomic_path(self.log_paths.evaluations, suffix=".npz") as tmp:
+        with atomic_path(self.evaluations_path, suffix=".npz") as tmp:
             np.savez(tmp, **arrays)
 
     def carry_history(self, evaluations_path: str, up_to_timesteps: int) -> int:

@@ -1,4 +1,4 @@
-"""PettingZoo -> SuperSuit -> SB3 VecEnv, with the SuperSuit traps fixed (DESIGN §6).
+"""PettingZoo -> SuperSuit -> SB3 VecEnv, with the SuperSuit traps fixed.
 
 SuperSuit's own ``base_class="stable_baselines3"`` wrapper returns uint8 dones, drops truncations
 (so PPO never bootstraps at the time limit), has no working ``seed`` and refuses ``get_attr``.

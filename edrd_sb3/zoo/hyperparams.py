@@ -27,7 +27,7 @@ from edrd_sb3.sb3 import policies
 from edrd_sb3.sb3.behavior_cloning import behavior_clone
 from edrd_sb3.sb3.callbacks import EDRDCallback
 from edrd_sb3.sb3.reward_wrapper import REWARD_MODES, EDRDRewardWrapper
-from edrd_sb3.zoo.parsing import parse_key_values, parse_literal
+from edrd_sb3.zoo.parsing import parse_key_values, parse_literal, read_yaml_mapping
 
 # Keys of a zoo entry that are not constructor arguments of the algorithm.
 ZOO_KEYS = (
@@ -126,16 +126,13 @@ def zoo_file(algo: str) -> str:
 
 
 def read_yaml(path: str) -> Dict[str, Any]:
-    """A YAML mapping read with ``yaml.safe_load`` (no Python tags)."""
+    """A hyperparameter file: a YAML mapping of plain values (see :func:`~edrd_sb3.zoo.parsing.read_yaml_mapping`)."""
     if not os.path.isfile(path):
         raise FileNotFoundError(f"No hyperparameter file at {path!r}.")
-    with open(path, encoding="utf-8") as f:
-        data = yaml.safe_load(f)
-    if data is None:
-        return {}
-    if not isinstance(data, dict):
-        raise HyperparameterError(f"{path!r} must hold a mapping of hyperparameters, got {type(data).__name__}.")
-    return data
+    try:
+        return read_yaml_mapping(path)
+    except ValueError as err:
+        raise HyperparameterError(str(err)) from None
 
 
 def env_entry(data: Mapping[str, Any], env: str, source: str, algo: str) -> Dict[str, Any]:

@@ -1,7 +1,10 @@
 """Safe parsing of ``key:value`` strings from the command line (literals only, never ``eval``)."""
 
 import ast
+import os
 from typing import Any, Dict, Iterable
+
+import yaml
 
 
 def parse_literal(text: str) -> Any:
@@ -26,3 +29,30 @@ def parse_key_values(items: Iterable[str]) -> Dict[str, Any]:
             raise ValueError(f"Expected key:value, got {item!r}.")
         out[key.strip()] = parse_literal(value.strip())
     return out
+
+
+def read_yaml_mapping(path: str) -> Dict[str, Any]:
+    """
+    A YAML file holding a mapping, read with ``yaml.safe_load`` (plain values only, no Python tags).
+
+    :param path: the YAML file
+    :return: its mapping (empty for an empty file)
+    :raises FileNotFoundError: when there is no such file
+    :raises ValueError: when it is not valid YAML, uses a tag, or does not hold a mapping
+    """
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"No YAML file at {path!r}.")
+    try:
+        with open(path, encoding="utf-8") as f:
+            data = yaml.safe_load(f)
+    except yaml.constructor.ConstructorError as err:
+        raise ValueError(f"{path!r} uses a YAML tag ({err.problem}); it may hold plain YAML values only.") from None
+    except yaml.YAMLError as err:
+        where = getattr(err, "problem_mark", None)
+        at = f" at line {where.line + 1}" if where is not None else ""
+        raise ValueError(f"{path!r} is not valid YAML{at}: {getattr(err, 'problem', err)}.") from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ValueError(f"{path!r} must hold a mapping, got {type(data).__name__}.")
+    return data

@@ -6,27 +6,13 @@ import re
 from dataclasses import dataclass
 from typing import Any, Dict, List, Optional
 
-import yaml
-
-from edrd_sb3.zoo.parsing import parse_key_values
+from edrd_sb3.sb3.team_evaluation import BEST_MODEL_FILE, BEST_VECNORMALIZE_FILE, EVALUATIONS_FILE
+from edrd_sb3.zoo.parsing import parse_key_values, read_yaml_mapping
 
 
 def read_run_yaml(path: str) -> Dict[str, Any]:
-    """
-    A run's ``args.yml`` or ``config.yml`` (or any YAML mapping), read with ``yaml.safe_load``.
-
-    :param path: the YAML file
-    :return: its mapping; empty when the file does not exist or is empty
-    """
-    if not os.path.isfile(path):
-        return {}
-    with open(path, encoding="utf-8") as f:
-        data = yaml.safe_load(f)
-    if data is None:
-        return {}
-    if not isinstance(data, dict):
-        raise ValueError(f"{path!r} must hold a mapping, got {type(data).__name__}.")
-    return data
+    """A run's ``args.yml`` or ``config.yml`` as a mapping; empty when the file does not exist."""
+    return read_yaml_mapping(path) if os.path.isfile(path) else {}
 
 
 def as_kwargs(value: Any, source: str) -> Dict[str, Any]:
@@ -53,12 +39,12 @@ class RunPaths:
 
     @property
     def best_model(self) -> str:
-        return os.path.join(self.root, "best_model.zip")
+        return os.path.join(self.root, BEST_MODEL_FILE)
 
     @property
     def best_vecnormalize(self) -> str:
         """The VecNormalize statistics at the time :meth:`best_model` was saved."""
-        return os.path.join(self.root, "best_model_vecnormalize.pkl")
+        return os.path.join(self.root, BEST_VECNORMALIZE_FILE)
 
     def checkpoint(self, timesteps: int) -> str:
         return os.path.join(self.root, f"rl_model_{timesteps}_steps.zip")
@@ -129,7 +115,7 @@ class RunPaths:
 
     @property
     def evaluations(self) -> str:
-        return os.path.join(self.root, "evaluations.npz")
+        return os.path.join(self.root, EVALUATIONS_FILE)
 
 
 def run_env_kwargs(paths: RunPaths) -> Dict[str, Any]:
