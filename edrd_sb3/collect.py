@@ -8,6 +8,8 @@ import numpy as np
 from edrd_sb3.data.demonstrations import save_demonstrations
 from edrd_sb3.data.recorder import collect_demonstrations
 from edrd_sb3.zoo.parsing import parse_key_values
+from edrd_sb3.zoo.errors import run_cli
+from edrd_sb3.zoo.runs import vecnormalize_for_model
 
 
 def make_parser() -> argparse.ArgumentParser:
@@ -17,7 +19,9 @@ def make_parser() -> argparse.ArgumentParser:
     parser.add_argument("-n", "--n-demos", type=int, default=1000, help="number of demonstrations (joint steps)")
     parser.add_argument("-o", "--output", required=True, help="output .npz")
     parser.add_argument("--expert", default=None, help="saved SB3 model (.zip) to use instead of the built-in expert")
-    parser.add_argument("--vecnormalize", default=None, help="vecnormalize.pkl of --expert, if it was trained with one")
+    parser.add_argument("--vecnormalize", default=None,
+                        help="VecNormalize statistics of --expert (default: the ones saved beside it in its run folder)")
+    parser.add_argument("--no-norm", action="store_true", help="let --expert act on raw observations even if it was trained on normalised ones")
     parser.add_argument("--stochastic", action="store_true", help="sample the --expert policy instead of its mode")
     parser.add_argument("--min-return", type=float, default=None, help="drop episodes with a lower team return")
     parser.add_argument("--top-frac", type=float, default=None, help="keep only this fraction of best episodes")
@@ -34,7 +38,10 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     if args.expert is not None:
         from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 
-        expert = SB3PolicyExpert(args.expert, deterministic=not args.stochastic, vecnormalize=args.vecnormalize)
+        vecnormalize = None if args.no_norm else vecnormalize_for_model(args.expert, args.vecnormalize)
+        if vecnormalize is not None:
+            print(f"Normalising the expert's observations with {vecnormalize}")
+        expert = SB3PolicyExpert(args.expert, deterministic=not args.stochastic, vecnormalize=vecnormalize)
         kind = f"sb3:{args.expert}"
     demos = collect_demonstrations(
         args.env,
@@ -56,5 +63,10 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     )
 
 
+def cli() -> None:
+    """Entry point: a mistake ends with one ``error:`` line and exit code 2 (``EDRD_TRACEBACK=1`` shows the traceback)."""
+    run_cli(main, "python -m edrd_sb3.collect")
+
+
 if __name__ == "__main__":
-    main()
+    cli()

@@ -21,7 +21,8 @@ from edrd_sb3.sb3.team_evaluation import (
     EP_LENGTH, TEAM_RETURN, TEST_SEED_OFFSET, evaluate_team_policy, nan_mean, nan_std, record_team_episode,
 )
 from edrd_sb3.zoo.parsing import parse_key_values
-from edrd_sb3.zoo.runs import RunPaths, find_run, run_env_kwargs
+from edrd_sb3.zoo.runs import RunPaths, find_run, run_env_kwargs, run_ids, vecnormalize_for_model
+from edrd_sb3.zoo.errors import run_cli
 
 
 def select_model_path(
@@ -55,11 +56,6 @@ def select_model_path(
             " (--load-best, --load-checkpoint N or --load-last-checkpoint pick another)."
         )
     return path
-
-
-def run_vecnormalize(paths: RunPaths, model_path: str) -> Optional[str]:
-    """The ``VecNormalize`` statistics to evaluate ``model_path`` with (see :meth:`RunPaths.vecnormalize_of`)."""
-    return paths.vecnormalize_of(model_path)
 
 
 def _summary_cells(name: str, values: np.ndarray) -> Tuple[str, str, str, str]:
@@ -132,6 +128,8 @@ def make_parser() -> argparse.ArgumentParser:
     parser.add_argument("--gif", default=None, metavar="OUT.gif", help="also record one episode to this GIF")
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY:VALUE",
                         help="env overrides on top of the run's own, e.g. N:4")
+    parser.add_argument("--no-norm", action="store_true",
+                        help="act on raw observations even if the run was trained on normalised ones")
     parser.add_argument("--device", default="auto", help="torch device of the policy")
     return parser
 
@@ -139,15 +137,23 @@ def make_parser() -> argparse.ArgumentParser:
 def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict[str, np.ndarray]:
     args = make_parser().parse_args(argv)
     if args.n_episodes < 1:
-        raise SystemExit(f"-n/--n-episodes must be at least 1, got {args.n_episodes}.")
+        raise ValueError(f"-n/--n-episodes must be at least 1, got {args.n_episodes}.")
     try:
         args.algo = hp.canonical_algo(args.algo)
     except hp.HyperparameterError as err:
-        raise SystemExit(str(err)) from None
+        raise ValueError(str(err)) from None
     paths = find_run(args.log_folder, args.algo, args.env, args.exp_id)
+    if not args.exp_id:  # the latest run that holds the model asked for
+        for run_id in reversed(run_ids(args.log_folder, args.algo, args.env)):
+            paths = find_run(args.log_folder, args.algo, args.env, run_id)
+            try:
+                select_model_path(paths, args.load_best, args.load_checkpoint, args.load_last_checkpoint)
+                break
+            except FileNotFoundError:
+                print(f"Skipping {paths.root}: it holds no such model (a run that was stopped or refused).", file=out)
     model_path = select_model_path(paths, args.load_best, args.load_checkpoint, args.load_last_checkpoint)
     env_kwargs = {**run_env_kwargs(paths), **parse_key_values(args.env_kwargs)}
-    vecnormalize = run_vecnormalize(paths, model_path)
+    vecnormalize = None if args.no_norm else vecnormalize_for_model(model_path)
     model = load_model(model_path, args.algo, device=args.device)
     deterministic = not args.stochastic
     if args.seed is None:
@@ -174,8 +180,10 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
     return results
 
 
+def cli() -> None:
+    """Entry point: a mistake ends with one ``error:`` line and exit code 2 (``EDRD_TRACEBACK=1`` shows the traceback)."""
+    run_cli(main, "python -m edrd_sb3.evaluate")
+
+
 if __name__ == "__main__":
-    try:
-        main()
-    except FileNotFoundError as err:  # a missing run or file: the message says what to do
-        raise SystemExit(f"error: {err}") from None
+    cli()

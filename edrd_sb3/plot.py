@@ -20,6 +20,7 @@ from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.envs.registry import make_parallel_env
 from edrd_sb3.zoo.runs import RunPaths, find_run, run_env_kwargs, run_ids
+from edrd_sb3.zoo.errors import run_cli
 
 GROUP_BY = ("reward", "algo", "none")
 MONITOR_SUFFIX = ", training monitor"
@@ -193,7 +194,7 @@ def main(argv: Optional[Sequence[str]] = None) -> str:
     try:
         algos = list(dict.fromkeys(hp.canonical_algo(algo) for algo in args.algo))
     except hp.HyperparameterError as err:
-        raise SystemExit(str(err)) from None
+        raise ValueError(str(err)) from None
     curves: List[Curve] = []
     for algo in algos:
         ids = args.exp_ids if args.exp_ids else run_ids(args.log_folder, algo, args.env)
@@ -205,13 +206,18 @@ def main(argv: Optional[Sequence[str]] = None) -> str:
             if run_id in continued:
                 print(f"{algo} run {run_id} was continued by run {continued[run_id]} (-i), whose curve includes it.")
                 continue
-            curves.append(load_curve(paths, run_id, algo, args.env, window=args.window))
+            try:
+                curves.append(load_curve(paths, run_id, algo, args.env, window=args.window))
+            except (ValueError, FileNotFoundError) as err:  # e.g. a run stopped before its first episode
+                print(f"Skipping {paths.root}: {err}")
+    if not curves:
+        raise FileNotFoundError(f"No run of {', '.join(algos)} on {args.env} under {args.log_folder!r} has a curve to plot yet.")
     groups: Dict[str, List[Curve]] = {}
     for curve in curves:
         groups.setdefault(group_label(curve, args.group_by, len(algos) > 1), []).append(curve)
     if args.labels:
         if len(args.labels) != len(groups):
-            raise SystemExit(f"--labels got {len(args.labels)} labels for {len(groups)} curves: {list(groups)}.")
+            raise ValueError(f"--labels got {len(args.labels)} labels for {len(groups)} curves: {list(groups)}.")
         groups = dict(zip(args.labels, groups.values()))
     title = args.title or f"{args.env}: true team return ({', '.join(algos)})"
     plot_curves(groups, args.output, title)
@@ -219,8 +225,10 @@ def main(argv: Optional[Sequence[str]] = None) -> str:
     return args.output
 
 
+def cli() -> None:
+    """Entry point: a mistake ends with one ``error:`` line and exit code 2 (``EDRD_TRACEBACK=1`` shows the traceback)."""
+    run_cli(main, "python -m edrd_sb3.plot")
+
+
 if __name__ == "__main__":
-    try:
-        main()
-    except FileNotFoundError as err:  # a missing run or file: the message says what to do
-        raise SystemExit(f"error: {err}") from None
+    cli()

@@ -17,10 +17,10 @@ from typing import Any, Dict, List, Optional, Sequence
 
 import torch as th
 
-from edrd_sb3.data.demonstrations import DemonstrationError
 from edrd_sb3.envs.registry import list_envs
 from edrd_sb3.sb3.reward_wrapper import REWARD_MODES
 from edrd_sb3.zoo import hyperparams as hp
+from edrd_sb3.zoo.errors import EXIT_SIGINT, EXIT_SIGTERM, TRACEBACK_VARIABLE, ConfigurationError, run_cli
 from edrd_sb3.zoo.experiment import ExperimentManager
 
 
@@ -28,6 +28,11 @@ def make_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m edrd_sb3.train",
         description="Train parameter-shared agents with expert-guided reward decomposition (EDRD).",
+        epilog=(
+            "Exit codes: 0 finished; 2 the configuration was refused (one 'error:' line, no run folder); "
+            f"{EXIT_SIGINT} stopped by Ctrl-C, {EXIT_SIGTERM} by SIGTERM, after saving a snapshot that -i continues. "
+            f"{TRACEBACK_VARIABLE}=1 shows tracebacks."
+        ),
     )
     parser.add_argument("--algo", default=None, help="ppo, recurrent_ppo (alias ppo_lstm) or a2c (default: ppo)")
     parser.add_argument("--env", default=None, help=f"registered env name ({', '.join(list_envs())})")
@@ -35,7 +40,10 @@ def make_parser() -> argparse.ArgumentParser:
     parser.add_argument("--reward", choices=REWARD_MODES, default=None, help="reward mode (default: the zoo's edrd.mode)")
     parser.add_argument("--demos", default=None, help="demonstrations .npz (default: collect with the env's expert)")
     parser.add_argument("-n", "--n-timesteps", type=int, default=None, help="total model timesteps (agent-slot steps)")
-    parser.add_argument("-f", "--log-folder", default="logs", help="root of the run folders")
+    parser.add_argument(
+        "-f", "--log-folder", default=None,
+        help="root of the run folders (default: logs; with -i: the log folder of the run being continued)",
+    )
     parser.add_argument("--seed", type=int, default=0, help="seed of envs, model, demos and discriminator")
     parser.add_argument("--eval-freq", type=int, default=100_000, help="evaluate every that many model timesteps (<= 0: never)")
     parser.add_argument("--eval-episodes", type=int, default=10, help="team episodes per periodic evaluation")
@@ -85,13 +93,12 @@ def print_summary(summary: Dict[str, Any]) -> None:
 
 
 def cli() -> None:
-    """Entry point: configuration mistakes end with one ``error:`` line instead of a traceback."""
-    try:
-        main()
-    except (hp.HyperparameterError, DemonstrationError, FileNotFoundError, KeyError) as err:
-        message = err.args[0] if isinstance(err, KeyError) and err.args else err
-        print(f"python -m edrd_sb3.train: error: {message}", file=sys.stderr)
-        sys.exit(2)
+    """Entry point: a refused configuration ends with one ``error:`` line (exit 2); a run stopped by a
+    signal exits with the shell's code for it, after its snapshot is saved."""
+    summary = run_cli(main, "python -m edrd_sb3.train", errors=(ConfigurationError, hp.HyperparameterError))
+    interrupted = summary.get("interrupted")
+    if interrupted:
+        sys.exit(EXIT_SIGTERM if interrupted == "SIGTERM" else EXIT_SIGINT)
 
 
 if __name__ == "__main__":

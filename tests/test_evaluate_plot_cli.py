@@ -12,6 +12,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3 import EDRDRewardWrapper, collect_demonstrations, make_vec_env
 from edrd_sb3 import evaluate, plot
+from edrd_sb3.zoo.runs import vecnormalize_for_model
 from edrd_sb3.zoo.runs import RunPaths, find_run, new_run, read_run_yaml, run_env_kwargs
 
 ENV_KWARGS = {"max_cycles": 5}
@@ -61,10 +62,10 @@ def test_best_model_is_evaluated_with_its_own_statistics(tmp_path):
     paths = RunPaths(str(tmp_path), "spread")
     for path in (paths.best_model, paths.vecnormalize, paths.best_vecnormalize):
         open(path, "w").close()
-    assert evaluate.run_vecnormalize(paths, paths.best_model) == paths.best_vecnormalize
-    assert evaluate.run_vecnormalize(paths, paths.final_model) == paths.vecnormalize
+    assert vecnormalize_for_model(paths.best_model) == paths.best_vecnormalize
+    assert vecnormalize_for_model(paths.final_model) == paths.vecnormalize
     os.remove(paths.best_vecnormalize)  # runs saved before best models kept their own statistics
-    assert evaluate.run_vecnormalize(paths, paths.best_model) == paths.vecnormalize
+    assert vecnormalize_for_model(paths.best_model) == paths.vecnormalize
 
 
 def test_evaluate_says_which_models_exist(log_folder):
@@ -110,7 +111,7 @@ def test_plot_labels_must_match_the_curves(tmp_path):
     logs = tmp_path / "logs"
     write_fake_run(logs, "edrd", 0)
     write_fake_run(logs, "team", 0)
-    with pytest.raises(SystemExit, match="2 curves"):
+    with pytest.raises(ValueError, match="2 curves"):
         plot.main(["-f", str(logs), "--algo", "ppo", "--env", "spread", "--labels", "only-one", "-o", str(tmp_path / "x.png")])
 
 

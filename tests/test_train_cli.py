@@ -124,7 +124,7 @@ def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(t
     assert plot.superseded_runs({1: runs[1]}) == {}  # alone, the first run is still plotted
 
 
-def test_sigterm_saves_and_exits_cleanly(tmp_path, tiny_demos):
+def test_sigterm_saves_and_exits_with_the_shells_code(tmp_path, tiny_demos):
     cmd = [sys.executable, "-m", "edrd_sb3.train", "--algo", "a2c", "--env", "spread", "-n", "10000000", "-f", str(tmp_path),
            "--demos", tiny_demos, "--verbose", "0", "--eval-freq", "0", "-params", "n_envs:2", "n_steps:5"]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -136,7 +136,7 @@ def test_sigterm_saves_and_exits_cleanly(tmp_path, tiny_demos):
         time.sleep(0.5)
     proc.send_signal(signal.SIGTERM)
     out, _ = proc.communicate(timeout=120)
-    assert proc.returncode == 0, out
+    assert proc.returncode == 143, out  # 128 + SIGTERM, so a scheduler does not read "finished"
     paths = RunPaths(os.path.join(str(tmp_path), "a2c", "spread_1"), "spread")
     assert "SIGTERM received" in out and "Continue with" in out
     assert os.path.isfile(paths.interrupted_model) and os.path.isfile(paths.discriminator)

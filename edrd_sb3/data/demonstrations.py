@@ -7,6 +7,8 @@ and types, space descriptions, expert kind, per-episode returns, the filter used
 
 import json
 import os
+import zipfile
+import zlib
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Sequence
 
@@ -185,17 +187,26 @@ def load_demonstrations(path: str, env: Any = None) -> Demonstrations:
         raise FileNotFoundError(
             f"No demonstrations at {path!r}. Create them with: python -m edrd_sb3.collect --env <name> -o {path}"
         )
+    redo = f"re-create it with python -m edrd_sb3.collect --env <name> -o {path}"
+    if os.path.isdir(path):
+        raise DemonstrationError(f"{path!r} is a folder, not a demonstrations .npz file; pass the file itself.")
     try:
         with np.load(path, allow_pickle=False) as data:
             missing = [k for k in REQUIRED_ARRAYS if k not in data.files]
             if missing:
                 raise DemonstrationError(f"{path!r} lacks the arrays {missing}; it was not written by save_demonstrations.")
             arrays = {k: data[k] for k in REQUIRED_ARRAYS}
-    except ValueError as e:
-        if isinstance(e, DemonstrationError):
-            raise
-        raise DemonstrationError(f"{path!r} is not a demonstrations file readable without pickle: {e}") from e
-    meta = json.loads(str(arrays["meta"]))
+    except DemonstrationError:
+        raise
+    except (ValueError, OSError, EOFError, zipfile.BadZipFile, zlib.error) as e:
+        reason = " ".join(str(e).split()) or type(e).__name__
+        raise DemonstrationError(f"{path!r} is not a demonstrations file readable without pickle ({reason}); {redo}.") from e
+    try:
+        meta = json.loads(str(arrays["meta"]))
+    except json.JSONDecodeError as e:
+        raise DemonstrationError(f"{path!r} has a `meta` entry that is not JSON ({e}); {redo}.") from e
+    if not isinstance(meta, dict):
+        raise DemonstrationError(f"{path!r} has a `meta` entry that is not a JSON object; {redo}.")
     if meta.get("format_version", 0) > FORMAT_VERSION:
         raise DemonstrationError(
             f"{path!r} uses format version {meta['format_version']}; this edrd_sb3 reads up to {FORMAT_VERSION}. Upgrade edrd_sb3."

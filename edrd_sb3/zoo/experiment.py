@@ -34,7 +34,8 @@ from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper, build_reward_model, u
 from edrd_sb3.sb3.team_evaluation import EVAL_SEED_OFFSET, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy
 from edrd_sb3.sb3.vec_env import TeamVecMonitor, find_wrapper, make_vec_env
 from edrd_sb3.zoo import hyperparams as hp
-from edrd_sb3.zoo.runs import RunPaths, new_run
+from edrd_sb3.zoo.errors import explained
+from edrd_sb3.zoo.runs import DEFAULT_LOG_FOLDER, RunPaths, new_run, run_log_folder
 from edrd_sb3.zoo.snapshots import (
     ResumePoint,
     SnapshotCallback,
@@ -119,24 +120,33 @@ class ExperimentManager:
         """Resolve, build and check everything; only then create the run folder and its files."""
         args = self.args
         check_dependency_internals()
-        self.resume = resume_point(args.trained_agent) if args.trained_agent else None
-        self.hyperparams = resolve_hyperparams(args, self.resume)
+        with explained("cannot continue that run", "pass a run folder or a model zip written by train (-i)"):
+            self.resume = resume_point(args.trained_agent) if args.trained_agent else None
+        if args.log_folder is None:  # a continued run goes next to the run it continues
+            args.log_folder = run_log_folder(self.resume.run) if self.resume is not None else DEFAULT_LOG_FOLDER
+        with explained("bad configuration", "fix the flag, -params, --conf-file or zoo entry named above"):
+            self.hyperparams = resolve_hyperparams(args, self.resume)
         edrd = self.hyperparams["edrd"]
         needs_demos = uses_discriminator(edrd["mode"], edrd["bonus_coef"]) or self.hyperparams["bc_epochs"] > 0
-        self.demonstrations = self._get_demonstrations() if needs_demos or args.demos else None
+        with explained(
+            "unusable demonstrations",
+            "pass an .npz written by python -m edrd_sb3.collect for this env, or leave --demos out to collect them",
+        ):
+            self.demonstrations = self._get_demonstrations() if needs_demos or args.demos else None
         self.venv = self._make_training_env()
-        self.model = self._make_model()
+        with explained(
+            f"cannot build {args.algo} from these hyperparameters",
+            "fix the algorithm's values (-params, --conf-file or the zoo entry)",
+        ):
+            self.model = self._make_model()
         if self.resume is not None and self.reward_model is not None:
-            if not os.path.isfile(self.resume.snapshot.discriminator):
-                raise FileNotFoundError(
-                    f"{self.resume.snapshot.model!r} has no matching discriminator ({self.resume.snapshot.discriminator}); "
-                    "continue from a run folder instead."
-                )
-            self.reward_model.load(self.resume.snapshot.discriminator)
+            with explained("cannot restore the discriminator of the run being continued", "continue from a run folder instead"):
+                self.reward_model.load(self.resume.snapshot.discriminator)
 
-        self.paths = new_run(args.log_folder, args.algo, args.env)
-        print(f"Run folder: {self.paths.root}")
-        self._write_run_files()
+        with explained("cannot create the run folder", "pass a writable log folder with -f"):
+            self.paths = new_run(args.log_folder, args.algo, args.env)
+            print(f"Run folder: {self.paths.root}")
+            self._write_run_files()
         monitor = find_wrapper(self.venv, TeamVecMonitor)
         assert monitor is not None
         monitor.open_log(self.paths.monitor)
@@ -170,16 +180,24 @@ class ExperimentManager:
         """make_vec_env -> EDRDRewardWrapper -> VecNormalize (restored when continuing a run)."""
         args, hyperparams = self.args, self.hyperparams
         wrapper_kwargs, model_kwargs, _ = hp.split_edrd(hyperparams)
-        venv, layout = make_vec_env(
-            args.env,
-            n_envs=int(hyperparams["n_envs"]),
-            seed=args.seed,
-            env_kwargs=self.env_kwargs,
-            num_cpus=args.num_cpus,
-            team_reduction=wrapper_kwargs["team_reduction"],
-        )
+        with explained(
+            f"cannot build env {args.env!r} with env kwargs {self.env_kwargs}",
+            f"check --env-kwargs against the env's defaults {get_env_spec(args.env).default_kwargs}",
+        ):
+            venv, layout = make_vec_env(
+                args.env,
+                n_envs=int(hyperparams["n_envs"]),
+                seed=args.seed,
+                env_kwargs=self.env_kwargs,
+                num_cpus=args.num_cpus,
+                team_reduction=wrapper_kwargs["team_reduction"],
+            )
+            venv.reset()  # some envs check their arguments only here
         if uses_discriminator(wrapper_kwargs["mode"], wrapper_kwargs["bonus_coef"]):
-            self.reward_model = build_reward_model(venv, self.demonstrations, layout, seed=args.seed, device="cpu", **model_kwargs)
+            with explained("cannot build the discriminator", "fix the edrd.* settings or the demonstrations"):
+                self.reward_model = build_reward_model(
+                    venv, self.demonstrations, layout, seed=args.seed, device="cpu", **model_kwargs
+                )
         self.wrapper = EDRDRewardWrapper(venv, layout=layout, reward_model=self.reward_model, **wrapper_kwargs)
         norm_kwargs = hp.normalize_kwargs(hyperparams)
         if norm_kwargs is None:

@@ -27,6 +27,7 @@ from edrd_sb3.sb3 import policies
 from edrd_sb3.sb3.behavior_cloning import behavior_clone
 from edrd_sb3.sb3.callbacks import EDRDCallback
 from edrd_sb3.sb3.reward_wrapper import REWARD_MODES, EDRDRewardWrapper
+from edrd_sb3.zoo.errors import ConfigurationError
 from edrd_sb3.zoo.parsing import parse_key_values, parse_literal, read_yaml_mapping
 
 # Keys of a zoo entry that are not constructor arguments of the algorithm.
@@ -73,7 +74,7 @@ OPTIMIZERS: Dict[str, Type[th.optim.Optimizer]] = {"adam": th.optim.Adam, "rmspr
 CLASS_KWARGS = {"activation_fn": ACTIVATION_FUNCTIONS, "optimizer_class": OPTIMIZERS}
 
 
-class HyperparameterError(ValueError):
+class HyperparameterError(ConfigurationError):
     """A zoo entry, conf file or override that cannot be used."""
 
 

@@ -125,6 +125,46 @@ def run_env_kwargs(paths: RunPaths) -> Dict[str, Any]:
     return kwargs
 
 
+DEFAULT_LOG_FOLDER = "logs"
+
+
+def trained_on_normalized_obs(config: Dict[str, Any]) -> bool:
+    """Whether a run's resolved hyperparameters normalised the observations (zoo ``normalize``)."""
+    normalize = config.get("normalize", False)
+    return normalize is True or (isinstance(normalize, dict) and bool(normalize.get("norm_obs", True)))
+
+
+def vecnormalize_for_model(model_path: str, explicit: Optional[str] = None, allow_missing: bool = False) -> Optional[str]:
+    """
+    The VecNormalize statistics to act with ``model_path``: ``explicit`` if given, else those saved
+    with it in its run folder (see :meth:`RunPaths.vecnormalize_of`).
+
+    :param model_path: a model zip, usually inside a run folder
+    :param explicit: a ``vecnormalize.pkl`` the user named
+    :param allow_missing: return ``None`` instead of raising when the run was trained on normalised
+        observations but no statistics exist
+    :raises FileNotFoundError: when the run folder's ``config.yml`` says the observations were
+        normalised and the statistics are missing (acting on raw observations would be silently wrong)
+    """
+    if explicit is not None:
+        if not os.path.isfile(explicit):
+            raise FileNotFoundError(f"No VecNormalize statistics at {explicit!r}.")
+        return explicit
+    paths = RunPaths(os.path.dirname(os.path.abspath(model_path)), "")
+    found = paths.vecnormalize_of(model_path)
+    if found is None and not allow_missing and trained_on_normalized_obs(paths.read_config()):
+        raise FileNotFoundError(
+            f"{model_path} was trained on normalised observations ({paths.config}: normalize) but no "
+            f"{os.path.basename(paths.vecnormalize)} is beside it; restore it, or pass --no-norm to use raw observations anyway."
+        )
+    return found
+
+
+def run_log_folder(paths: RunPaths) -> str:
+    """The log folder a run folder ``<log folder>/<algo>/<env>_<id>`` lives in."""
+    return os.path.dirname(os.path.dirname(os.path.abspath(paths.root)))
+
+
 def run_ids(log_folder: str, algo: str, env: str) -> List[int]:
     """Ids of the existing runs of ``algo`` on ``env``, ascending."""
     pattern = os.path.join(log_folder, algo, f"{glob.escape(env)}_*")
