@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 from sb3_contrib import RecurrentPPO
 from stable_baselines3 import PPO
-from stable_baselines3.common.callbacks import BaseCallback
 
 from edrd_sb3 import PettingZooVecEnv, make_vec_env
 from edrd_sb3.sb3 import internals
@@ -59,23 +58,9 @@ def test_subprocess_copies_reset_with_one_seed_per_worker():
         remote.close()
 
 
-class _RecordLastStep(BaseCallback):
-    def __init__(self):
-        super().__init__()
-        self.seen = []
-
-    def _on_step(self) -> bool:
-        self.seen.append(internals.at_last_rollout_step(self.model))
-        return True
-
-
-def test_ppo_rollout_position_and_critic():
+def test_ppo_critic():
     venv, _ = make_vec_env("spread", n_envs=2, seed=0)
     model = PPO("MlpPolicy", venv, n_steps=4, batch_size=24, n_epochs=1, device="cpu")
-    callback = _RecordLastStep()
-    model.learn(2 * 4 * venv.num_envs, callback=callback)
-    assert callback.seen == [False, False, False, True] * 2
-    assert internals.at_last_rollout_step(object())  # no rollout buffer: every step may end learn
     assert not internals.is_recurrent(model.policy)
     critic = internals.critic_modules(model.policy)
     assert model.policy.value_net in critic and model.policy.mlp_extractor.value_net in critic

@@ -200,3 +200,16 @@ def test_team_mode_needs_no_demonstrations(tmp_path):
     paths = RunPaths(summary["run_folder"], "spread")
     assert os.path.isfile(paths.final_model)
     assert not os.path.exists(paths.demonstrations) and not os.path.exists(paths.discriminator)
+
+
+def test_checkpoints_only_count_trained_steps_so_a_resume_ends_on_budget(tmp_path, tiny_demos):
+    summary = run(tmp_path, tiny_demos, "--save-freq", str(ROLLOUT + 30), n=3 * ROLLOUT)
+    paths = RunPaths(summary["run_folder"], "spread")
+    steps = [saved_timesteps(p) for p in paths.checkpoints()]
+    assert steps == [2 * ROLLOUT, 3 * ROLLOUT]  # at the first rollout boundary after each multiple
+    # as after a SIGKILL: continue from the first checkpoint, up to the same budget
+    os.remove(paths.final_model)
+    os.remove(paths.checkpoint(3 * ROLLOUT))
+    again = train.main(["-i", paths.checkpoint(2 * ROLLOUT), "--verbose", "0", "--final-eval-episodes", "0", "--eval-freq", "0"])
+    assert again["num_timesteps"] == 3 * ROLLOUT
+    assert os.path.dirname(again["run_folder"]) == os.path.dirname(paths.root)  # next to the run it continues

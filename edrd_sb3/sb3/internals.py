@@ -11,7 +11,6 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 import torch as th
-from stable_baselines3.common.base_class import BaseAlgorithm
 
 # What check_dependency_internals() looks for: (module, class, method, names the method must refer to).
 EXPECTED_INTERNALS: Tuple[Tuple[str, str, str, Tuple[str, ...]], ...] = (
@@ -19,7 +18,6 @@ EXPECTED_INTERNALS: Tuple[Tuple[str, str, str, Tuple[str, ...]], ...] = (
     ("supersuit.vector", "ProcConcatVec", "_receive_info", ()),
     ("supersuit.vector", "ConcatVecEnv", "__init__", ("vec_envs",)),
     ("supersuit.vector", "MarkovVectorEnv", "__init__", ("par_env",)),
-    ("stable_baselines3.common.buffers", "BaseBuffer", "__init__", ("pos", "buffer_size")),
     ("stable_baselines3.common.policies", "ActorCriticPolicy", "_build", ("mlp_extractor", "value_net", "vf_features_extractor")),
     ("stable_baselines3.common.torch_layers", "MlpExtractor", "__init__", ("value_net",)),
     (
@@ -130,18 +128,6 @@ def in_process_parallel_envs(venv: Any) -> List[Any]:
 
 
 # -- Stable-Baselines3 / sb3-contrib ------------------------------------------------------------------
-def at_last_rollout_step(model: BaseAlgorithm) -> bool:
-    """
-    Whether the step ``model`` is taking (seen from a callback's ``_on_step``, which runs before the
-    step is added to the rollout buffer) is the last of its rollout. Always ``True`` for algorithms
-    without a rollout buffer.
-    """
-    buffer = getattr(model, "rollout_buffer", None)
-    if buffer is None:
-        return True
-    return _attr(buffer, "pos") >= _attr(buffer, "buffer_size") - 1
-
-
 def is_recurrent(policy: th.nn.Module) -> bool:
     """Whether ``policy`` is an LSTM policy of sb3-contrib (``RecurrentPPO``), which needs states."""
     try:

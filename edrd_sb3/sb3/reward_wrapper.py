@@ -10,7 +10,7 @@ from edrd_sb3.core.decomposition import DEFAULT_EPS, imitation_rewards, normaliz
 from edrd_sb3.core.layout import TeamLayout, make_layout
 from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.demonstrations import Demonstrations, load_demonstrations, validate_demonstrations
-from edrd_sb3.sb3.vec_env import PettingZooVecEnv, find_wrapper, team_rewards
+from edrd_sb3.sb3.vec_env import PettingZooVecEnv, active_mask, find_wrapper, team_rewards
 
 # edrd: shares from the discriminator; team: R unchanged (IPPO); uniform: every share 1/n (the
 # scale of EDRD without its information); gail: -log(1 - D), R ignored.
@@ -159,10 +159,11 @@ class EDRDRewardWrapper(VecEnvWrapper):
         obs, rewards, dones, infos = self.venv.step_wait()
         if self._last_obs is None:
             raise RuntimeError("Call reset() before step() on EDRDRewardWrapper.")
-        team_r = team_rewards(rewards, self.layout, self.team_reduction)
+        active = active_mask(infos)
+        team_r = team_rewards(rewards, self.layout, self.team_reduction, active)
         if not np.isfinite(team_r).all():
             raise ValueError(f"The env returned a NaN/inf team reward ({team_r[~np.isfinite(team_r)][:3]}); fix the env's reward.")
-        active = self._active_mask(infos)
+        active = None if active is None else self.layout.to_teams(active)
         new_rewards, shares = self._rewrite(rewards, team_r, active)
         for slot, info in enumerate(infos):
             info["team_reward"] = float(team_r[slot // self.layout.n_agents])
@@ -182,7 +183,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
         self.reward_model.record(self._last_obs, self._actions, None if active is None else active.reshape(-1))
         if self.mode == "gail":
             new_rewards = imitation_rewards(d, active, self.eps)
-            shares = np.full(d.shape, 1.0 / n_agents)
+            shares = normalize_weights(np.ones_like(d), active)
         elif self.mode == "edrd":
             shares = reward_shares(d, team_r, self.sign_aware, active, self.eps)
             self.reward_model.record_shares(shares)
@@ -192,9 +193,3 @@ class EDRDRewardWrapper(VecEnvWrapper):
             base = self.layout.to_teams(np.asarray(rewards, np.float64)) if self.mode == "team" else shares * team_r[:, None]
             new_rewards = base + rewards_from_shares(np.zeros_like(d), d, team_r, self.bonus_coef, active, self.eps)
         return new_rewards.reshape(-1), shares.reshape(-1)
-
-    def _active_mask(self, infos) -> Optional[np.ndarray]:
-        """Agents flagged ``info["active"] = False`` by the env get share 0 (default: all active)."""
-        if not any("active" in info for info in infos):
-            return None
-        return self.layout.to_teams(np.array([bool(info.get("active", True)) for info in infos]))

@@ -15,23 +15,38 @@ from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvObs, VecEnvStepReturn
 
 from edrd_sb3.core.layout import TeamLayout
+from edrd_sb3.envs.dead_agents import KeepDeadAgents
 from edrd_sb3.envs.registry import EnvLike, make_parallel_env
 from edrd_sb3.sb3.internals import in_process_parallel_envs, is_subprocess_vec, reset_subprocess_copies, worker_first_slots
 
 
-def team_rewards(rewards: np.ndarray, layout: TeamLayout, reduce: str = "mean") -> np.ndarray:
+def team_rewards(
+    rewards: np.ndarray, layout: TeamLayout, reduce: str = "mean", active: Optional[np.ndarray] = None
+) -> np.ndarray:
     """
     The team reward R of every team from the per-slot rewards, shape ``(n_teams,)``.
 
     :param reduce: ``"mean"`` (equals the shared reward when every agent of a team gets the same one,
-        as in MPE with ``local_ratio=0``) or ``"sum"`` (for envs that split the team reward already).
+        as in MPE with ``local_ratio=0``) or ``"sum"`` (for envs that split the team reward already)
+    :param active: per-slot mask of living agents (see :func:`active_mask`); the mean is over them
     """
     per_team = layout.to_teams(np.asarray(rewards, dtype=np.float64))
-    if reduce == "mean":
-        return per_team.mean(axis=1)
     if reduce == "sum":
         return per_team.sum(axis=1)
-    raise ValueError(f"Unknown team reward reduction {reduce!r}; use 'mean' or 'sum'.")
+    if reduce != "mean":
+        raise ValueError(f"Unknown team reward reduction {reduce!r}; use 'mean' or 'sum'.")
+    if active is None:
+        return per_team.mean(axis=1)
+    living = layout.to_teams(np.asarray(active, dtype=bool))
+    n_living = living.sum(axis=1)
+    return np.where(n_living > 0, np.where(living, per_team, 0.0).sum(axis=1) / np.maximum(n_living, 1), 0.0)
+
+
+def active_mask(infos: Sequence[Dict[str, Any]]) -> Optional[np.ndarray]:
+    """Per-slot ``info["active"]`` (agents that died are ``False``), or ``None`` when no slot reports it."""
+    if not any("active" in info for info in infos):
+        return None
+    return np.array([bool(info.get("active", True)) for info in infos])
 
 
 class PettingZooVecEnv(VecEnv):
@@ -159,7 +174,7 @@ class TeamVecMonitor(VecEnvWrapper):
 
     def step_wait(self) -> VecEnvStepReturn:
         obs, rewards, dones, infos = self.venv.step_wait()
-        self.episode_returns += team_rewards(rewards, self.layout, self.team_reduction)
+        self.episode_returns += team_rewards(rewards, self.layout, self.team_reduction, active_mask(infos))
         self.episode_lengths += 1
         team_done = self.layout.to_teams(np.asarray(dones, dtype=bool)).all(axis=1)
         for team in np.flatnonzero(team_done):
@@ -191,6 +206,7 @@ def make_vec_env(
     agent_types: Optional[Sequence[str]] = None,
     monitor: bool = True,
     monitor_file: Optional[str] = None,
+    black_death: bool = True,
     team_reduction: str = "mean",
 ) -> Tuple[VecEnv, TeamLayout]:
     """
@@ -204,6 +220,9 @@ def make_vec_env(
     :param agent_types: type of each agent (default: agent name without its index)
     :param monitor: wrap in :class:`TeamVecMonitor` (true team return per team episode)
     :param monitor_file: monitor CSV path (with ``monitor=True``)
+    :param black_death: keep agents that die before the episode ends as inert slots (zero
+        observation, reward 0, ``info["active"] = False``; see :class:`~edrd_sb3.envs.dead_agents.KeepDeadAgents`);
+        ``False`` leaves them to SuperSuit, which refuses envs whose agents leave
     :param team_reduction: how slot rewards combine into the team reward, ``"mean"`` or ``"sum"``
     :return: the VecEnv and its :class:`TeamLayout`
     """
@@ -212,6 +231,11 @@ def make_vec_env(
     if n_envs < 1:
         raise ValueError(f"n_envs must be at least 1, got {n_envs}.")
     par_env = make_parallel_env(env, env_kwargs)
+    if not hasattr(par_env, "render_mode"):  # SuperSuit reads it
+        par_env.render_mode = None
+    check_parallel_env(par_env)
+    if black_death:
+        par_env = KeepDeadAgents(par_env)
     layout = TeamLayout(tuple(par_env.possible_agents), n_envs * len(par_env.possible_agents), tuple(agent_types or ()))
     markov_env = ss.pettingzoo_env_to_vec_env_v1(par_env)
     concat = ss.concat_vec_envs_v1(markov_env, n_envs, num_cpus=num_cpus, base_class="gymnasium")
@@ -221,6 +245,34 @@ def make_vec_env(
     if seed is not None:
         venv.seed(seed)
     return venv, layout
+
+
+def check_parallel_env(par_env: Any) -> None:
+    """
+    Reset ``par_env`` and take one step with valid actions; raise a ``ValueError`` naming the agent
+    and the shapes when an observation does not fit its declared space (SuperSuit would fail later
+    with a bare "Output array is the wrong shape").
+    """
+
+    def check(observations: Dict[str, Any], when: str) -> None:
+        for agent, obs in observations.items():
+            space = par_env.observation_space(agent)
+            shape = np.shape(obs)
+            if space.shape is not None and shape != tuple(space.shape):
+                raise ValueError(
+                    f"Agent {agent!r} observed an array of shape {shape} after {when}, but its observation_space "
+                    f"declares {tuple(space.shape)}: make the env's observations match observation_space({agent!r})."
+                )
+
+    observations, _ = par_env.reset(seed=0)
+    check(observations, "reset()")
+    actions = {}
+    for agent in par_env.agents:
+        space = par_env.action_space(agent)
+        space.seed(0)
+        actions[agent] = space.sample()
+    if actions:
+        check(par_env.step(actions)[0], "step()")
 
 
 def find_wrapper(venv: Any, wrapper_class: type) -> Optional[Any]:

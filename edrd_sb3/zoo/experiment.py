@@ -302,6 +302,9 @@ class ExperimentManager:
                     print(f"Discarded the {discarded} timesteps of the unfinished rollout (never trained on).")
             if stop.requested is not None and self.interrupted is None and model.num_timesteps < self.n_timesteps:
                 self.interrupted = stop.requested
+                discarded = stopper.discard_partial_rollout()
+                if discarded:
+                    print(f"Dropped the {discarded} timesteps of the unfinished rollout (never trained on).")
             # Still inside `with stop`: a SIGTERM now only repeats the request, and the atomic writes never
             # leave half a file even if a second Ctrl-C cuts the save short.
             self.wall_time = time.time() - start

@@ -24,7 +24,6 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.core.reward_model import EDRDRewardModel
-from edrd_sb3.sb3.internals import at_last_rollout_step
 from edrd_sb3.sb3.policies import saved_timesteps
 from edrd_sb3.zoo.runs import RunPaths, read_run_yaml
 
@@ -167,8 +166,8 @@ class StopRequest:
 
 class StopOnRequestCallback(BaseCallback):
     """
-    Ends ``learn`` at the last step of the current rollout once ``stop.requested`` is set (at once
-    for algorithms without a rollout buffer).
+    Ends ``learn`` at the next step once ``stop.requested`` is set; the unfinished rollout is then
+    dropped with :meth:`discard_partial_rollout`, so the saved model counts only trained steps.
 
     :param stop: the :class:`StopRequest` to watch
     """
@@ -188,10 +187,9 @@ class StopOnRequestCallback(BaseCallback):
 
     def discard_partial_rollout(self) -> int:
         """
-        After a ``KeyboardInterrupt`` in the middle of a rollout, set ``model.num_timesteps`` back to
-        the rollout's start: those steps were never trained on, and a resumed run then collects the
-        same rollouts (and stops at the same final count) as an uninterrupted one. Returns the
-        number of steps discarded.
+        After a stop in the middle of a rollout, set ``model.num_timesteps`` back to the rollout's
+        start: those steps were never trained on, and a resumed run then collects the same rollouts
+        (and stops at the same final count) as an uninterrupted one. Returns the number of steps discarded.
         """
         if not self.in_rollout or self.model is None:
             return 0
@@ -201,15 +199,14 @@ class StopOnRequestCallback(BaseCallback):
         return discarded
 
     def _on_step(self) -> bool:
-        if self.stop.requested is None:
-            return True
-        return not at_last_rollout_step(self.model)
+        return self.stop.requested is None
 
 
 class SnapshotCallback(BaseCallback):
     """
     Every ``save_freq`` model timesteps, save a consistent checkpoint (model, discriminator,
-    VecNormalize) into the run folder.
+    VecNormalize) into the run folder, at a rollout boundary after the update, so a checkpoint
+    never counts steps the model was not trained on.
 
     :param save_freq: in model timesteps (agent-slot steps, ``model.num_timesteps``); 0 or less: never
     :param paths: the run folder
@@ -225,8 +222,24 @@ class SnapshotCallback(BaseCallback):
 
     def _init_callback(self) -> None:
         self.last_save = self.num_timesteps
+        self.in_rollout = False
+
+    def _on_rollout_start(self) -> None:
+        # Here every counted step has been trained on (SB3 trains between two rollouts).
+        self.in_rollout = True
+        self._save_if_due()
+
+    def _on_rollout_end(self) -> None:
+        self.in_rollout = False
 
     def _on_step(self) -> bool:
+        return True
+
+    def _on_training_end(self) -> None:
+        if not self.in_rollout:  # the last rollout was trained on; a stopped one was not
+            self._save_if_due()
+
+    def _save_if_due(self) -> None:
         if self.save_freq > 0 and self.num_timesteps // self.save_freq > self.last_save // self.save_freq:
             self.last_save = self.num_timesteps
             vec_normalize = self.model.get_vec_normalize_env()
@@ -234,5 +247,3 @@ class SnapshotCallback(BaseCallback):
             save_snapshot(snapshot, self.model, self.reward_model, vec_normalize)
             if self.verbose >= 1:
                 print(f"Saved checkpoint {snapshot.model}")
-        return True
-

@@ -1,0 +1,92 @@
+"""Agents that die before the episode ends: inert slots, no share, no discriminator training, R from the living."""
+
+import numpy as np
+from pettingzoo.test import parallel_api_test
+
+from edrd_sb3 import EDRDRewardWrapper, make_vec_env
+from edrd_sb3.envs.dead_agents import KeepDeadAgents
+
+from conftest import TeamTestEnv, make_demos
+
+
+class DyingTeamEnv(TeamTestEnv):
+    """Agent ``i`` leaves ``env.agents`` after step ``death_steps[i]`` (None: never); every living agent
+    gets the team reward ``base - 2`` plus ``i`` for agent ``i``, so a mean over dead agents would show."""
+
+    def __init__(self, death_steps=(1, 3, None), max_steps=5):
+        super().__init__(n_agents=len(death_steps), max_steps=max_steps)
+        self.death_steps = dict(zip(self.possible_agents, death_steps))
+
+    def step(self, actions):
+        assert set(actions) == set(self.agents), "actions for agents that left the episode"
+        self.t += 1
+        truncated = self.t >= self.max_steps
+        obs = self._obs()
+        rewards = {a: self.base - 2.0 + i for i, a in enumerate(self.possible_agents) if a in self.agents}
+        dying = {a for a in self.agents if self.death_steps[a] is not None and self.death_steps[a] <= self.t}
+        terms = {a: a in dying for a in self.agents}
+        truncs = {a: truncated and a not in dying for a in self.agents}
+        infos = {a: {} for a in self.agents}
+        self.agents = [] if truncated else [a for a in self.agents if a not in dying]
+        return obs, rewards, terms, truncs, infos
+
+
+def test_the_wrapper_passes_pettingzoos_api_test():
+    parallel_api_test(KeepDeadAgents(DyingTeamEnv()), num_cycles=20)
+
+
+def test_dead_slots_get_nothing_and_the_living_share_r():
+    venv, layout = make_vec_env(DyingTeamEnv, n_envs=2, seed=0)
+    venv = EDRDRewardWrapper(venv, make_demos(), layout=layout)
+    obs = venv.reset()
+    for t in range(1, 6):
+        actions = np.zeros(venv.num_envs, dtype=np.int64)
+        before = len(venv.reward_model.pairs)
+        obs, rewards, dones, infos = venv.step(actions)
+        living = np.array([[t <= 1, t <= 3, True]] * 2)  # alive during step t
+        for team in range(2):
+            r = np.array([-2.0 + team + i for i in range(3)])  # seeds 0 and 1
+            team_reward = r[living[team]].mean()
+            got = rewards.reshape(2, 3)[team]
+            np.testing.assert_allclose(got.sum(), team_reward, atol=1e-5)  # the living share R
+            assert infos[3 * team]["team_reward"] == team_reward  # R is the mean over the living
+            assert (got[~living[team]] == 0).all()
+            shares = np.array([infos[3 * team + i]["reward_share"] for i in range(3)])
+            assert (shares[~living[team]] == 0).all() and np.isclose(shares.sum(), 1.0)
+        # only the living agents' pairs go to the discriminator
+        assert len(venv.reward_model.pairs) - before == living.sum()
+        if t < 5:  # an agent's last observation is that of the step it dies on; zeros after it
+            dead_before = np.array([[1 < t, 3 < t, False]] * 2).reshape(-1)
+            assert (obs[dead_before] == 0).all() and (obs[~dead_before] != 0).any(axis=1).all() and not dones.any()
+    assert dones.all()  # the episode ends for everyone at the time limit
+    assert [bool(infos[slot]["TimeLimit.truncated"]) for slot in range(3)] == [False, False, True]
+
+
+def test_the_monitor_reports_the_living_agents_team_return():
+    venv, _ = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
+    venv.reset()
+    for _ in range(5):
+        _, _, _, infos = venv.step(np.zeros(3, dtype=np.int64))
+    # steps 1: all alive (mean of -2, -1, 0), 2-3: agents 1, 2 (-1, 0), 4-5: agent 2 (0)
+    assert np.isclose(infos[0]["episode"]["r"], -1.0 - 0.5 * 2 + 0.0 * 2)
+
+
+def test_a_wrong_observation_shape_names_the_agent_and_the_shapes():
+    import pytest
+
+    class WrongShape(TeamTestEnv):
+        def _obs(self):
+            return {a: np.zeros(4, dtype=np.float32) for a in self.agents}
+
+    with pytest.raises(ValueError, match=r"'agent_0' observed an array of shape \(4,\) after reset\(\).*declares \(3,\)"):
+        make_vec_env(WrongShape, n_envs=1)
+
+
+def test_an_env_without_render_mode_is_accepted():
+    class NoRenderMode(TeamTestEnv):
+        def __init__(self):
+            super().__init__()
+            del self.render_mode
+
+    venv, _ = make_vec_env(NoRenderMode, n_envs=1)
+    assert venv.reset().shape == (3, 3)
