@@ -13,9 +13,10 @@
 import argparse
 import os
 import shlex
+import subprocess
 import sys
 import time
-from typing import Any, Dict, Optional, Sequence
+from typing import Any, Callable, Dict, Optional, Sequence
 
 import numpy as np
 from stable_baselines3.common.base_class import BaseAlgorithm
@@ -30,7 +31,9 @@ from edrd_sb3.envs.registry import get_env_spec, list_envs
 from edrd_sb3.sb3.behavior_cloning import BCResult, CriticWarmupCallback, behavior_clone
 from edrd_sb3.sb3.callbacks import EDRDCallback
 from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper, build_reward_model, uses_discriminator
-from edrd_sb3.sb3.team_evaluation import EVAL_SEED_OFFSET, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy
+from edrd_sb3.sb3.team_evaluation import (
+    EVAL_SEED_OFFSET, TEAM_RETURN, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy, nan_mean, nan_std,
+)
 from edrd_sb3.sb3.vec_env import TeamVecMonitor, find_wrapper, make_vec_env
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.zoo.runs import RunPaths, new_run
@@ -43,6 +46,18 @@ from edrd_sb3.zoo.snapshots import (
     run_snapshot,
     save_snapshot,
 )
+
+
+def git_commit() -> Optional[str]:
+    """Short commit of the source tree this package runs from (``None`` outside a git checkout)."""
+    try:
+        out = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], cwd=os.path.dirname(os.path.abspath(__file__)),
+            capture_output=True, text=True, timeout=10,
+        )
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return (out.stdout.strip() or None) if out.returncode == 0 else None
 
 
 def _read_yaml_or_empty(path: str) -> Dict[str, Any]:
@@ -89,6 +104,9 @@ class ExperimentManager:
     :param args: the parsed command line of ``python -m edrd_sb3.train``
     :param argv: the raw arguments (written to ``command.txt``)
     """
+
+    #: the periodic evaluation callback's class (``zoo/optimize.py`` swaps in one that reports to a trial)
+    eval_callback_class: Callable[..., TeamEvalCallback] = TeamEvalCallback
 
     def __init__(self, args: argparse.Namespace, argv: Sequence[str]):
         self.args = args
@@ -241,7 +259,7 @@ class ExperimentManager:
         done_before = model.num_timesteps
         _, _, callback_kwargs = hp.split_edrd(hyperparams)
         self.edrd_callback = EDRDCallback(**callback_kwargs)
-        self.eval_callback = TeamEvalCallback(
+        self.eval_callback = self.eval_callback_class(
             args.env,
             env_kwargs=self.env_kwargs,
             n_eval_episodes=args.eval_episodes,
@@ -315,6 +333,7 @@ class ExperimentManager:
                 None if not np.isfinite(self.eval_callback.best_mean_reward) else self.eval_callback.best_mean_reward
             ),
         }
+        final_metrics: Dict[str, np.ndarray] = {}
         if self.bc_result is not None:
             summary["bc_val_accuracy"] = self.bc_result.val_accuracy
         summary.update({f"discriminator_{k}": v for k, v in self.edrd_callback.last_metrics.items()})
@@ -339,7 +358,14 @@ class ExperimentManager:
             summary["final_mean_team_return"] = float(returns.mean())
             summary["final_std_team_return"] = float(returns.std())
             summary["final_eval_episodes"] = len(returns)
+            final_metrics = {k: v for k, v in results.items() if k != TEAM_RETURN}
         self.summary = summary
+        # summary.yml: what benchmark/report read (a finished run has `interrupted: null`)
+        record = {**summary, "seed": args.seed, "commit": git_commit()}
+        record["final_metrics"] = {
+            k: {"mean": nan_mean(v), "std": nan_std(v)} for k, v in final_metrics.items()
+        }
+        atomic_write_text(paths.summary, hp.dump_yaml(record))
         return summary
 
     def run(self) -> Dict[str, Any]:

@@ -91,6 +91,11 @@ class RunPaths:
         return os.path.join(self.root, "evaluations.npz")
 
     @property
+    def summary(self) -> str:
+        """Written by ``ExperimentManager.finish``: its presence with ``interrupted: null`` marks a finished run."""
+        return os.path.join(self.root, "summary.yml")
+
+    @property
     def tensorboard(self) -> str:
         return os.path.join(self.root, "tb")
 
