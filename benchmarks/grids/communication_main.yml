@@ -1,0 +1,7 @@
+# Communication (speaker-listener) at the zoo budget (5M steps), 3 seeds each for EDRD, uniform shares and team.
+#   python -m edrd_sb3.benchmark run benchmarks/grids/communication_main.yml -o bench/communication_main --jobs 2
+envs: [communication]
+algos: [ppo]
+rewards: [edrd, uniform, team]
+seeds: [0, 1, 2]
+train_args: [--verbose, "0", --save-freq, "500000"]

@@ -1,0 +1,141 @@
+"""Benchmark grids of train runs and their report: ``python -m edrd_sb3.benchmark run|report|tsne``.
+
+``run [GRID.yml] -o <bench>``
+    envs x algos x reward modes x variants x seeds of ``python -m edrd_sb3.train``, each cell a run
+    folder ``<bench>/<cell>/<algo>/<env>_<id>/``; resumable (run the same command again). ``--jobs K``
+    local processes or ``--ray-address auto|ray://host:port|local`` (extra ``cluster``).
+``report <bench>``
+    ``runs.csv``, ``report.md`` (mean / IQM with 95% CIs, P(EDRD > X); extra ``benchmark``) and PNGs.
+``tsne <run folder> [<run folder> ...]``
+    Paper Fig. 8: t-SNE of the policies' (obs, one-hot action) pairs next to the demonstrations, and
+    their energy distance to the demonstrations (extra ``analysis``).
+
+The library code is in :mod:`edrd_sb3.zoo.benchmark` and :mod:`edrd_sb3.zoo.report`.
+"""
+
+import argparse
+import os
+import shlex
+import sys
+from typing import Any, Dict, List, Optional, Sequence
+
+from edrd_sb3.zoo import benchmark as bm
+
+
+def make_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m edrd_sb3.benchmark", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="run (or continue) a grid of train runs")
+    run.add_argument("grid", nargs="?", default=None, help="YAML grid file (e.g. benchmarks/grids/spread_main.yml)")
+    run.add_argument("-o", "--output", required=True, help="benchmark folder (one sub-folder per cell)")
+    run.add_argument("--env", nargs="+", default=None, help="envs (override the grid file's)")
+    run.add_argument("--algo", nargs="+", default=None, help="algorithms (default: ppo)")
+    run.add_argument("--reward", nargs="+", default=None, help="reward modes, e.g. edrd uniform team gail")
+    run.add_argument("--seeds", nargs="+", type=int, default=None, help="seeds, e.g. 0 1 2 3 4")
+    run.add_argument("--variant", action="append", default=None, metavar="NAME=ARGS",
+                     help="named extra train args, e.g. bc500='--bc-epochs 500' (repeatable)")
+    run.add_argument("--train-args", default=None, help="extra train args of every cell, one quoted string, e.g. '-n 200000'")
+    run.add_argument("--jobs", type=int, default=None, help="local train processes at once (default: one per core)")
+    run.add_argument("--ray-address", default=None, help="run cells as Ray tasks: auto, ray://host:port or local")
+    run.add_argument("--storage-path", default=None, help="with Ray: a folder every node sees, where the cells run")
+    run.add_argument("--max-cells", type=int, default=None, help="run at most that many unfinished cells, then stop")
+    run.add_argument("--dry-run", action="store_true", help="print the cells and their commands, run nothing")
+    run.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    report = sub.add_parser("report", help="CSV, markdown tables and learning curves of a benchmark folder")
+    report.add_argument("bench", help="benchmark folder (or any folder of run folders)")
+    report.add_argument("-o", "--output", default=None, help="where to write (default: the benchmark folder)")
+    report.add_argument("--reps", type=int, default=10_000, help="bootstrap replications")
+    report.add_argument("--no-plots", action="store_true", help="tables only")
+
+    tsne = sub.add_parser("tsne", help="t-SNE of policies' (obs, action) pairs vs the demonstrations (Fig. 8)")
+    tsne.add_argument("runs", nargs="+", help="run folders (label=folder to name one)")
+    tsne.add_argument("-o", "--output", default="tsne.png", help="PNG to write")
+    tsne.add_argument("--demos", default=None, help="demonstrations .npz (default: the first run's demos.npz)")
+    tsne.add_argument("--n-pairs", type=int, default=1000, help="(obs, action) pairs per run and of the expert")
+    tsne.add_argument("--seed", type=int, default=0, help="seed of the episodes, the subsampling and t-SNE")
+    tsne.add_argument("--perplexity", type=float, default=30.0, help="t-SNE perplexity")
+    return parser
+
+
+def grid_from_args(args: argparse.Namespace) -> bm.Grid:
+    """The grid file (if any) with the command line's lists on top."""
+    data: Dict[str, Any] = bm.load_grid(args.grid).to_dict() if args.grid else {}
+    for key, value in (("envs", args.env), ("algos", args.algo), ("rewards", args.reward), ("seeds", args.seeds)):
+        if value is not None:
+            data[key] = value
+    if args.variant:
+        data["variants"] = [{"name": v.name, "args": list(v.args)} for v in map(bm.parse_variant, args.variant)]
+    if args.train_args is not None:
+        data["train_args"] = shlex.split(args.train_args)
+    return bm.grid_from_dict(data, args.grid or "the command line")
+
+
+def run(args: argparse.Namespace) -> bm.BenchmarkResult:
+    grid = grid_from_args(args)
+    if args.dry_run:
+        cells = grid.cells()
+        for cell in cells:
+            status = bm.cell_status(args.output, cell) or "pending"
+            command = bm.train_command(cell, os.path.join(args.output, cell.name), grid.train_args)
+            print(f"{cell.name} [{status}]: python {shlex.join(command[1:])}")
+        print(f"{len(cells)} cells.")
+        return bm.BenchmarkResult(pending=[c.name for c in cells])
+    os.makedirs(args.output, exist_ok=True)
+    progress = not args.no_progress
+    if args.ray_address:
+        result = bm.run_ray(args.output, grid, args.ray_address, args.storage_path, args.max_cells, progress, args.jobs)
+    else:
+        if args.storage_path:
+            raise bm.GridError("--storage-path goes with --ray-address (local cells run in the benchmark folder).")
+        result = bm.run_local(args.output, grid, args.jobs, args.max_cells, progress)
+    print(
+        f"{len(result.finished)} cells finished, {len(result.skipped)} already done, {len(result.failed)} failed, "
+        f"{len(result.pending)} left for the next invocation; benchmark folder: {args.output}"
+    )
+    for name, error in result.failed.items():
+        print(f"  failed: {name}: {error.splitlines()[0] if error else ''}", file=sys.stderr)
+    return result
+
+
+def main(argv: Optional[Sequence[str]] = None) -> Any:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = make_parser().parse_args(argv)
+    if args.command == "run":
+        return run(args)
+    if args.command == "report":
+        from edrd_sb3.zoo.report import write_report
+
+        report = write_report(args.bench, args.output, reps=args.reps, plots=not args.no_plots, argv=argv)
+        print(report["markdown"])
+        files = report["files"]
+        print(f"Wrote {files['csv']}, {files['markdown']}" + "".join(f", {p}" for p in files["plots"]))
+        return report
+    from edrd_sb3.zoo.report import tsne_figure
+
+    labelled = [item.partition("=")[::2] if "=" in item else ("", item) for item in args.runs]
+    distances = tsne_figure(
+        [folder for _, folder in labelled], args.output, labels=[label or None for label, _ in labelled],
+        demos=args.demos, n_pairs=args.n_pairs, seed=args.seed, perplexity=args.perplexity,
+    )
+    for label, distance in distances.items():
+        print(f"  {label:30s} energy distance to the demonstrations {distance:.4f}")
+    print(f"Wrote {args.output}")
+    return distances
+
+
+def cli() -> None:
+    """Entry point: mistakes and missing extras end with one ``error:`` line instead of a traceback."""
+    try:
+        result = main()
+    except (bm.GridError, bm.MissingExtraError, FileNotFoundError, ValueError, KeyError) as err:
+        message = err.args[0] if isinstance(err, KeyError) and err.args else err
+        print(f"python -m edrd_sb3.benchmark: error: {message}", file=sys.stderr)
+        sys.exit(2)
+    if isinstance(result, bm.BenchmarkResult) and result.failed:
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    cli()

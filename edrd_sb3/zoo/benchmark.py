@@ -1,0 +1,464 @@
+"""Benchmark grids: envs x algos x reward modes x variants x seeds of ordinary ``python -m edrd_sb3.train`` runs.
+
+Each cell is a normal run folder ``<bench>/<cell name>/<algo>/<env>_<id>/`` (so ``evaluate`` and ``plot``
+work on it) next to a small state file ``<bench>/<cell name>/cell.yml`` written atomically by the
+process that runs the grid. A cell is finished when its latest run folder holds a ``summary.yml`` with
+``interrupted: null``; an unfinished one continues from its most advanced snapshot with
+``train -i <run folder>``; so a second invocation after a crash picks up where the first stopped.
+
+Executors: :func:`run_local` (``--jobs`` processes on this machine) and :func:`run_ray` (one Ray task per
+cell with ``num_cpus=1``; the task returns the summary and learning curve as data, so the head writes the
+table without a shared file system).
+"""
+
+import dataclasses
+import os
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence
+
+import numpy as np
+import yaml
+
+from edrd_sb3.core.atomic import atomic_path, atomic_write_text
+from edrd_sb3.sb3.reward_wrapper import REWARD_MODES
+from edrd_sb3.zoo import hyperparams as hp
+from edrd_sb3.zoo.runs import RunPaths, run_ids
+
+CELL_STATE = "cell.yml"
+GRID_FILE = "grid.yml"
+TRAIN_LOG = "train.log"
+GRID_KEYS = ("envs", "algos", "rewards", "seeds", "variants", "train_args")
+
+
+class GridError(ValueError):
+    """A grid file or command line that does not describe a grid."""
+
+
+class MissingExtraError(ImportError):
+    """An optional dependency is not installed; the message names the pip install to run."""
+
+
+def require(module: str, extra: str) -> Any:
+    """Import ``module`` or fail with one line naming ``pip install 'edrd_sb3[<extra>]'``."""
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError as err:
+        raise MissingExtraError(
+            f"{module.split('.')[0]} is not installed: pip install 'edrd_sb3[{extra}]' (from a checkout: pip install -e '.[{extra}]')."
+        ) from err
+
+
+@dataclasses.dataclass(frozen=True)
+class Variant:
+    """
+    A named set of extra train arguments.
+
+    :param name: short label (``default`` for no extra arguments)
+    :param args: extra ``python -m edrd_sb3.train`` arguments, e.g. ``["--bc-epochs", "500"]``
+    :param rewards: only combine with these reward modes (``None``: all of the grid's)
+    :param n_demos: the number of demonstrations the variant uses, declared for the demo-count plot
+    """
+
+    name: str = "default"
+    args: Sequence[str] = ()
+    rewards: Optional[Sequence[str]] = None
+    n_demos: Optional[int] = None
+
+
+@dataclasses.dataclass(frozen=True)
+class Cell:
+    """One run of the grid."""
+
+    env: str
+    algo: str
+    reward: str
+    variant: Variant
+    seed: int
+
+    @property
+    def name(self) -> str:
+        variant = "" if self.variant.name == "default" else f"-{self.variant.name}"
+        return f"{self.env}-{self.algo}-{self.reward}{variant}-s{self.seed}"
+
+    def to_dict(self) -> Dict[str, Any]:
+        return {
+            "env": self.env, "algo": self.algo, "reward": self.reward, "seed": self.seed,
+            "variant": self.variant.name, "variant_args": list(self.variant.args), "n_demos": self.variant.n_demos,
+        }
+
+
+@dataclasses.dataclass
+class Grid:
+    """
+    The grid: every combination of ``envs``, ``algos``, ``rewards``, ``variants`` (restricted by a
+    variant's ``rewards``) and ``seeds``.
+
+    :param train_args: extra train arguments of every cell (e.g. ``["-n", "2000000"]``)
+    """
+
+    envs: Sequence[str]
+    algos: Sequence[str] = ("ppo",)
+    rewards: Sequence[str] = ("edrd",)
+    seeds: Sequence[int] = (0,)
+    variants: Sequence[Variant] = (Variant(),)
+    train_args: Sequence[str] = ()
+
+    def __post_init__(self) -> None:
+        if not self.envs:
+            raise GridError("The grid has no envs: give --env or `envs:` in the grid file.")
+        unknown = [r for v in self.variants for r in (v.rewards or [])] + list(self.rewards)
+        unknown = sorted({r for r in unknown if r not in REWARD_MODES})
+        if unknown:
+            raise GridError(f"Unknown reward mode(s) {unknown}; valid: {', '.join(REWARD_MODES)}.")
+        names = [v.name for v in self.variants]
+        if len(set(names)) != len(names):
+            raise GridError(f"Variant names must be unique, got {names}.")
+
+    def cells(self) -> List[Cell]:
+        cells = []
+        for env in self.envs:
+            for algo in self.algos:
+                for reward in self.rewards:
+                    for variant in self.variants:
+                        if variant.rewards is not None and reward not in variant.rewards:
+                            continue
+                        cells.extend(Cell(env, hp.canonical_algo(algo), reward, variant, int(s)) for s in self.seeds)
+        return cells
+
+    def to_dict(self) -> Dict[str, Any]:
+        return {
+            "envs": list(self.envs), "algos": list(self.algos), "rewards": list(self.rewards), "seeds": list(self.seeds),
+            "train_args": list(self.train_args),
+            "variants": [
+                {k: v for k, v in dataclasses.asdict(variant).items() if v is not None} for variant in self.variants
+            ],
+        }
+
+
+def _as_args(value: Any, where: str) -> List[str]:
+    """Train arguments given as a list or one shell-quoted string (split with :func:`shlex.split`, never evaluated)."""
+    if value is None:
+        return []
+    if isinstance(value, str):
+        return shlex.split(value)
+    if isinstance(value, (list, tuple)):
+        return [str(v) for v in value]
+    raise GridError(f"{where} should be a list of arguments or one string, got {value!r}.")
+
+
+def parse_variant(text: str) -> Variant:
+    """``name=extra train args`` (e.g. ``bc500=--bc-epochs 500``) from the command line."""
+    name, sep, args = text.partition("=")
+    if not sep or not name.strip():
+        raise GridError(f"--variant {text!r}: write name=args, e.g. bc500='--bc-epochs 500'.")
+    return Variant(name.strip(), tuple(shlex.split(args)))
+
+
+def grid_from_dict(data: Mapping[str, Any], source: str = "grid") -> Grid:
+    """A :class:`Grid` from the mapping of a grid file (see ``benchmarks/grids/``)."""
+    unknown = sorted(set(data) - set(GRID_KEYS))
+    if unknown:
+        raise GridError(f"Unknown key(s) {unknown} in {source}; valid: {', '.join(GRID_KEYS)}.")
+    variants = []
+    for i, entry in enumerate(data.get("variants") or [{"name": "default"}]):
+        if not isinstance(entry, Mapping) or "name" not in entry:
+            raise GridError(f"variants[{i}] in {source} should be a mapping with a `name`, got {entry!r}.")
+        extra = sorted(set(entry) - {"name", "args", "rewards", "n_demos"})
+        if extra:
+            raise GridError(f"Unknown key(s) {extra} in variants[{i}] of {source}; valid: name, args, rewards, n_demos.")
+        rewards = entry.get("rewards")
+        variants.append(
+            Variant(
+                str(entry["name"]),
+                tuple(_as_args(entry.get("args"), f"variants[{i}].args in {source}")),
+                None if rewards is None else tuple(str(r) for r in rewards),
+                None if entry.get("n_demos") is None else int(entry["n_demos"]),
+            )
+        )
+
+    def listed(key: str, default: Sequence[Any]) -> List[Any]:
+        value = data.get(key, default)
+        return list(value) if isinstance(value, (list, tuple)) else [value]
+
+    return Grid(
+        envs=[str(e) for e in listed("envs", [])],
+        algos=[str(a) for a in listed("algos", ["ppo"])],
+        rewards=[str(r) for r in listed("rewards", ["edrd"])],
+        seeds=[int(s) for s in listed("seeds", [0])],
+        variants=variants,
+        train_args=_as_args(data.get("train_args"), f"train_args in {source}"),
+    )
+
+
+def load_grid(path: str) -> Grid:
+    """Read a YAML grid file (safe_load: plain data only)."""
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"No grid file at {path!r} (the shipped grids are in benchmarks/grids/).")
+    with open(path, encoding="utf-8") as f:
+        data = yaml.safe_load(f) or {}
+    if not isinstance(data, Mapping):
+        raise GridError(f"{path} should hold a mapping with the keys {', '.join(GRID_KEYS)}.")
+    return grid_from_dict(data, path)
+
+
+# -- one cell -------------------------------------------------------------------------------------------
+def train_command(cell: Cell, log_folder: str, train_args: Sequence[str], resume: Optional[str] = None) -> List[str]:
+    """The ``python -m edrd_sb3.train`` command line of a cell (``resume``: a run folder to continue)."""
+    command = [
+        sys.executable, "-m", "edrd_sb3.train", "--algo", cell.algo, "--env", cell.env, "--reward", cell.reward,
+        "--seed", str(cell.seed), "-f", log_folder, "--num-threads", "1", *train_args, *cell.variant.args,
+    ]
+    return command + (["-i", resume] if resume else [])
+
+
+def read_yaml(path: str) -> Dict[str, Any]:
+    """A YAML mapping, or ``{}`` when the file does not exist or is empty."""
+    if not os.path.isfile(path):
+        return {}
+    with open(path, encoding="utf-8") as f:
+        data = yaml.safe_load(f)
+    return data if isinstance(data, dict) else {}
+
+
+def cell_runs(cell_folder: str, cell: Cell) -> List[RunPaths]:
+    """The cell's run folders, oldest first."""
+    root = os.path.join(cell_folder, cell.algo)
+    return [RunPaths(os.path.join(root, f"{cell.env}_{i}"), cell.env) for i in run_ids(cell_folder, cell.algo, cell.env)]
+
+
+def finished_run(cell_folder: str, cell: Cell) -> Optional[RunPaths]:
+    """The cell's run folder with a ``summary.yml`` of a run that was not interrupted (latest first)."""
+    for paths in reversed(cell_runs(cell_folder, cell)):
+        summary = read_yaml(paths.summary)
+        if summary and summary.get("interrupted") is None:
+            return paths
+    return None
+
+
+def resumable_run(cell_folder: str, cell: Cell) -> Optional[RunPaths]:
+    """The cell's latest run folder holding a snapshot to continue with ``train -i`` (``None``: start afresh)."""
+    for paths in reversed(cell_runs(cell_folder, cell)):
+        if os.path.isfile(paths.interrupted_model) or paths.checkpoints():
+            return paths
+    return None
+
+
+def load_curve(path: str) -> Dict[str, np.ndarray]:
+    """The arrays of an ``evaluations.npz`` (``{}`` when the run made no periodic evaluation)."""
+    if not os.path.isfile(path):
+        return {}
+    with np.load(path, allow_pickle=False) as data:
+        return {key: data[key] for key in data.files}
+
+
+def cell_result(cell_folder: str, paths: RunPaths) -> Dict[str, Any]:
+    """What a finished cell hands back: its summary, learning curve and run folder (relative to the cell folder)."""
+    return {
+        "run": os.path.relpath(paths.root, cell_folder),
+        "summary": read_yaml(paths.summary),
+        "evaluations": load_curve(paths.evaluations),
+    }
+
+
+def execute_cell(cell: Cell, cell_folder: str, train_args: Sequence[str], env: Optional[Mapping[str, str]] = None) -> Dict[str, Any]:
+    """
+    Bring one cell to completion in ``cell_folder`` and return :func:`cell_result`: nothing to do when
+    it has a finished run, ``train -i`` when it has a snapshot, else a fresh run. The train output is
+    appended to ``<cell_folder>/train.log``.
+
+    :raises RuntimeError: when train fails (with the tail of the log)
+    """
+    done = finished_run(cell_folder, cell)
+    if done is None:
+        os.makedirs(cell_folder, exist_ok=True)
+        resume = resumable_run(cell_folder, cell)
+        command = train_command(cell, cell_folder, train_args, resume.root if resume else None)
+        log_path = os.path.join(cell_folder, TRAIN_LOG)
+        with open(log_path, "a", encoding="utf-8") as log:
+            log.write(f"\n$ {shlex.join(command)}\n")
+            log.flush()
+            code = subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=dict(env or os.environ))
+        done = finished_run(cell_folder, cell)
+        if code != 0 or done is None:
+            with open(log_path, encoding="utf-8", errors="replace") as f:
+                tail = "".join(f.readlines()[-5:]).strip()
+            raise RuntimeError(f"train exited with {code} for {cell.name} (log: {log_path}): {tail}")
+    return cell_result(cell_folder, done)
+
+
+# -- the state of a benchmark folder --------------------------------------------------------------------
+def write_state(bench: str, cell: Cell, status: str, **fields: Any) -> None:
+    """Record the cell's status (``running``, ``done``, ``failed``) in ``<bench>/<cell>/cell.yml``, atomically."""
+    path = os.path.join(bench, cell.name, CELL_STATE)
+    state = read_yaml(path)
+    state.update(cell.to_dict(), status=status, updated=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **fields)
+    if status == "running":
+        state["attempts"] = int(state.get("attempts", 0)) + 1
+    atomic_write_text(path, hp.dump_yaml(state))
+
+
+def cell_status(bench: str, cell: Cell) -> Optional[str]:
+    return read_yaml(os.path.join(bench, cell.name, CELL_STATE)).get("status")
+
+
+def record_result(bench: str, cell: Cell, result: Mapping[str, Any]) -> None:
+    """Write a returned result into the benchmark folder (when it ran elsewhere) and mark the cell done."""
+    paths = RunPaths(os.path.join(bench, cell.name, result["run"]), cell.env)
+    if not os.path.isfile(paths.summary):
+        os.makedirs(paths.root, exist_ok=True)
+        if result["evaluations"]:
+            with atomic_path(paths.evaluations, suffix=".npz") as tmp:
+                np.savez(tmp, **result["evaluations"])
+        atomic_write_text(paths.summary, hp.dump_yaml(result["summary"]))
+    summary = result["summary"]
+    write_state(
+        bench, cell, "done", run_folder=paths.root,
+        final_mean_team_return=summary.get("final_mean_team_return"), wall_time_s=summary.get("wall_time_s"),
+    )
+
+
+def save_grid(bench: str, grid: Grid) -> None:
+    """Keep the grid beside its cells (``grid.yml``; cells of earlier grids in the folder stay)."""
+    atomic_write_text(os.path.join(bench, GRID_FILE), hp.dump_yaml(grid.to_dict()))
+
+
+@dataclasses.dataclass
+class BenchmarkResult:
+    """What a :func:`run_grid` call did."""
+
+    skipped: List[str] = dataclasses.field(default_factory=list)
+    finished: List[str] = dataclasses.field(default_factory=list)
+    failed: Dict[str, str] = dataclasses.field(default_factory=dict)
+    pending: List[str] = dataclasses.field(default_factory=list)
+
+
+def _progress(total: int, initial: int, enabled: bool) -> Any:
+    from tqdm.auto import tqdm
+
+    return tqdm(total=total, initial=initial, unit="cell", desc="cells", disable=not enabled, dynamic_ncols=True)
+
+
+def _pending(bench: str, cells: Sequence[Cell], result: BenchmarkResult) -> List[Cell]:
+    todo = []
+    for cell in cells:
+        if cell_status(bench, cell) == "done" and finished_run(os.path.join(bench, cell.name), cell) is not None:
+            result.skipped.append(cell.name)
+        else:
+            todo.append(cell)
+    return todo
+
+
+def run_local(
+    bench: str,
+    grid: Grid,
+    jobs: Optional[int] = None,
+    max_cells: Optional[int] = None,
+    progress: bool = True,
+    env: Optional[Mapping[str, str]] = None,
+) -> BenchmarkResult:
+    """
+    Run the grid's unfinished cells as ``jobs`` local train processes (default: one per core).
+
+    :param bench: the benchmark folder
+    :param max_cells: run at most that many cells in this call (the rest stay pending)
+    :param env: environment of the train processes (default: this process's)
+    """
+    result = BenchmarkResult()
+    cells = grid.cells()
+    save_grid(bench, grid)
+    todo = _pending(bench, cells, result)
+    if max_cells is not None:
+        result.pending = [c.name for c in todo[max_cells:]]
+        todo = todo[:max_cells]
+    jobs = max(1, jobs or os.cpu_count() or 1)
+    bar = _progress(len(cells) - len(result.pending), len(result.skipped), progress)
+    with bar, ThreadPoolExecutor(max_workers=jobs) as pool:
+        futures = {}
+        for cell in todo:
+            write_state(bench, cell, "running", executor="local")
+            futures[pool.submit(execute_cell, cell, os.path.join(bench, cell.name), grid.train_args, env)] = cell
+        running = set(futures)
+        while running:
+            finished, running = wait(running, return_when=FIRST_COMPLETED)
+            for future in finished:
+                _collect(bench, futures[future], future.result, result)
+                bar.update(1)
+    return result
+
+
+def _collect(bench: str, cell: Cell, get: Callable[[], Mapping[str, Any]], result: BenchmarkResult) -> None:
+    try:
+        record_result(bench, cell, get())
+        result.finished.append(cell.name)
+    except Exception as err:  # noqa: BLE001 - one failed cell must not stop the grid; it is recorded
+        write_state(bench, cell, "failed", error=str(err)[-2000:])
+        result.failed[cell.name] = str(err)
+
+
+def _ray_cell(cell: Cell, train_args: Sequence[str], storage: Optional[str]) -> Dict[str, Any]:
+    """The body of a Ray task: the cell in ``<storage>/<cell>`` (resumable) or in a temporary folder."""
+    if storage is not None:
+        return execute_cell(cell, os.path.join(storage, cell.name), train_args)
+    with tempfile.TemporaryDirectory(prefix="edrd-cell-") as tmp:
+        return execute_cell(cell, os.path.join(tmp, cell.name), train_args)
+
+
+def run_ray(
+    bench: str,
+    grid: Grid,
+    address: str = "auto",
+    storage_path: Optional[str] = None,
+    max_cells: Optional[int] = None,
+    progress: bool = True,
+    num_cpus: Optional[int] = None,
+) -> BenchmarkResult:
+    """
+    Run the grid's unfinished cells as Ray tasks (``num_cpus=1`` each) and write their returned
+    summaries and learning curves into ``bench``.
+
+    :param address: ``auto`` (a running cluster), ``ray://host:port`` or ``local`` (start a Ray instance here)
+    :param storage_path: a folder every node sees: cells run there (resumable, full run folders);
+        without it each task trains in a temporary folder on its node and only the data comes back
+    :param num_cpus: CPUs of a ``local`` instance (default: all)
+    """
+    ray = require("ray", "cluster")
+    result = BenchmarkResult()
+    cells = grid.cells()
+    save_grid(bench, grid)
+    todo = _pending(bench, cells, result)
+    if max_cells is not None:
+        result.pending = [c.name for c in todo[max_cells:]]
+        todo = todo[:max_cells]
+    started_here = not ray.is_initialized()
+    if started_here:
+        # Workers import edrd_sb3 from the same place as this process (the nodes need it installed).
+        runtime_env = {"env_vars": {"PYTHONPATH": os.environ["PYTHONPATH"]}} if os.environ.get("PYTHONPATH") else None
+        if address == "local":
+            ray.init(num_cpus=num_cpus, include_dashboard=False, runtime_env=runtime_env, log_to_driver=False)
+        else:
+            ray.init(address=address, runtime_env=runtime_env, log_to_driver=False)
+    task = ray.remote(num_cpus=1, max_retries=0)(_ray_cell)
+    storage = None if storage_path is None else os.path.abspath(storage_path)
+    bar = _progress(len(cells) - len(result.pending), len(result.skipped), progress)
+    try:
+        with bar:
+            refs = {}
+            for cell in todo:
+                write_state(bench, cell, "running", executor=f"ray:{address}")
+                refs[task.remote(cell, list(grid.train_args), storage)] = cell
+            running = list(refs)
+            while running:
+                ready, running = ray.wait(running, num_returns=1)
+                _collect(bench, refs[ready[0]], lambda: ray.get(ready[0]), result)
+                bar.update(1)
+    finally:
+        if started_here:
+            ray.shutdown()
+    return result

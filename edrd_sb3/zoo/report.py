@@ -1,0 +1,290 @@
+"""Benchmark report: one CSV row per run, a markdown table and learning curves per env (statistics by ``rliable``).
+
+Rows come from every ``summary.yml`` of a finished run (``interrupted: null``) under the benchmark folder;
+the variant and its declared ``n_demos`` from the cell's ``cell.yml`` when there is one. Statistics are
+over seeds, on the final evaluation's mean true team return of each run: the mean and the interquartile
+mean (IQM) with 95% stratified-bootstrap confidence intervals, and the probability of improvement
+P(EDRD > X) (Mann-Whitney), all from ``rliable.library`` / ``rliable.metrics``.
+"""
+
+import csv
+import dataclasses
+import os
+import shlex
+import time
+import warnings
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from edrd_sb3.zoo.benchmark import CELL_STATE, load_curve, read_yaml, require
+from edrd_sb3.zoo.runs import RunPaths
+
+REFERENCE_REWARD = "edrd"
+BASE_COLUMNS = (
+    "env", "algo", "reward", "variant", "n_demos", "seed", "timesteps", "final_mean_team_return",
+    "final_std_team_return", "wall_time_s", "timesteps_per_s", "commit", "run_folder",
+)
+
+
+@dataclasses.dataclass
+class Run:
+    """One finished run: its CSV row and learning curve."""
+
+    row: Dict[str, Any]
+    curve: Dict[str, np.ndarray]
+
+    @property
+    def method(self) -> str:
+        return method_label(self.row["reward"], self.row["variant"])
+
+
+def method_label(reward: str, variant: str) -> str:
+    """``team`` or ``team + bc500``: what a table row and a curve are labelled with."""
+    return reward if variant in ("", "default", None) else f"{reward} + {variant}"
+
+
+def find_runs(bench: str) -> List[Run]:
+    """Every finished run under ``bench`` (a benchmark folder or any folder of run folders), sorted."""
+    runs = []
+    for folder, _, files in os.walk(bench):
+        if "summary.yml" not in files:
+            continue
+        summary = read_yaml(os.path.join(folder, "summary.yml"))
+        if not summary or summary.get("interrupted") is not None or summary.get("final_mean_team_return") is None:
+            continue
+        cell = read_yaml(os.path.join(os.path.dirname(os.path.dirname(folder)), CELL_STATE))
+        row: Dict[str, Any] = {
+            "env": summary.get("env"),
+            "algo": summary.get("algo"),
+            "reward": summary.get("reward"),
+            "variant": cell.get("variant", "default"),
+            "n_demos": cell.get("n_demos"),
+            "seed": summary.get("seed", cell.get("seed")),
+            "timesteps": summary.get("num_timesteps"),
+            "final_mean_team_return": summary.get("final_mean_team_return"),
+            "final_std_team_return": summary.get("final_std_team_return"),
+            "wall_time_s": summary.get("wall_time_s"),
+            "timesteps_per_s": summary.get("timesteps_per_s"),
+            "commit": summary.get("commit"),
+            "run_folder": os.path.relpath(folder, bench),
+        }
+        for name, stats in sorted((summary.get("final_metrics") or {}).items()):
+            row[f"final_mean_{name}"] = stats.get("mean")
+            row[f"final_std_{name}"] = stats.get("std")
+        runs.append(Run(row, load_curve(RunPaths(folder, str(row["env"])).evaluations)))
+    runs.sort(key=lambda r: (str(r.row["env"]), str(r.row["algo"]), r.method, int(r.row["seed"] or 0)))
+    return runs
+
+
+def write_csv(path: str, runs: Sequence[Run]) -> str:
+    """One row per run; metric columns are the union over runs (blank where a run has none)."""
+    from edrd_sb3.core.atomic import atomic_path
+
+    columns = list(BASE_COLUMNS) + sorted({k for r in runs for k in r.row} - set(BASE_COLUMNS))
+    with atomic_path(path, suffix=".csv") as tmp:
+        with open(tmp, "w", newline="", encoding="utf-8") as f:
+            writer = csv.DictWriter(f, fieldnames=columns, restval="")
+            writer.writeheader()
+            for run in runs:
+                writer.writerow(run.row)
+    return path
+
+
+def _groups(runs: Sequence[Run]) -> Dict[Tuple[str, str], Dict[str, List[Run]]]:
+    """(env, algo) -> method -> runs, in order of appearance."""
+    groups: Dict[Tuple[str, str], Dict[str, List[Run]]] = {}
+    for run in runs:
+        groups.setdefault((run.row["env"], run.row["algo"]), {}).setdefault(run.method, []).append(run)
+    return groups
+
+
+def reference_method(methods: Sequence[str]) -> Optional[str]:
+    """EDRD without a variant if present, else the first EDRD variant, else ``None``."""
+    if REFERENCE_REWARD in methods:
+        return REFERENCE_REWARD
+    return next((m for m in methods if m.split(" + ")[0] == REFERENCE_REWARD), None)
+
+
+def _interval_estimates(scores: Dict[str, Any], func: Any, reps: int, seed: int = 0) -> Tuple[Dict[str, Any], Dict[str, Any]]:
+    """``rliable.library.get_interval_estimates`` (stratified bootstrap, 95% percentile CIs), seeded."""
+    library = require("rliable.library", "benchmark")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FutureWarning)  # arch: random_state is deprecated (rliable passes it)
+        return library.get_interval_estimates(scores, func, reps=reps, random_state=np.random.RandomState(seed))
+
+
+def method_statistics(
+    scores: Dict[str, np.ndarray], reference: Optional[str], reps: int = 10_000, seed: int = 0
+) -> Dict[str, Dict[str, Any]]:
+    """
+    Mean and IQM with 95% bootstrap CIs per method, and P(reference > method) with its CI.
+
+    :param scores: method -> final returns over seeds, shape [n_seeds]
+    :param reps: bootstrap replications
+    """
+    metrics = require("rliable.metrics", "benchmark")
+    matrices = {m: np.asarray(v, dtype=np.float64).reshape(-1, 1) for m, v in scores.items()}
+
+    def aggregate(x: np.ndarray) -> np.ndarray:
+        return np.array([metrics.aggregate_mean(x), metrics.aggregate_iqm(x)])
+
+    points, intervals = _interval_estimates(matrices, aggregate, reps, seed)
+    stats = {
+        m: {"n": len(matrices[m]), "mean": points[m][0], "mean_ci": intervals[m][:, 0], "iqm": points[m][1],
+            "iqm_ci": intervals[m][:, 1]}
+        for m in matrices
+    }
+    if reference is not None:
+        pairs = {m: [matrices[reference], matrices[m]] for m in matrices if m != reference}
+        if pairs:
+            poi, poi_ci = _interval_estimates(pairs, metrics.probability_of_improvement, reps, seed)
+            for m in pairs:
+                stats[m]["poi"] = float(np.squeeze(poi[m]))
+                stats[m]["poi_ci"] = np.squeeze(poi_ci[m])
+    return stats
+
+
+def _ci(point: float, ci: np.ndarray) -> str:
+    return f"{point:.2f} [{ci[0]:.2f}, {ci[1]:.2f}]"
+
+
+def markdown_tables(runs: Sequence[Run], command: str, commit: Optional[str], reps: int = 10_000) -> str:
+    """Markdown to paste into docs/results.md: a heading with the command and commit, a table per env."""
+    run_commits = sorted({str(r.row["commit"]) for r in runs if r.row.get("commit")})
+    lines = [
+        f"Generated by `{command}` at commit {commit or 'unknown'} on {time.strftime('%Y-%m-%d', time.gmtime())}; "
+        f"runs trained at {', '.join(run_commits) or 'unknown commits'}.",
+        "Return: the final model's mean true team return over the final evaluation's episodes, one value per seed; "
+        "mean and IQM over seeds with 95% stratified-bootstrap CIs, P(EDRD > X) the probability of improvement "
+        "(rliable).",
+        "",
+    ]
+    for (env, algo), methods in _groups(runs).items():
+        reference = reference_method(list(methods))
+        scores = {m: np.array([r.row["final_mean_team_return"] for r in rs]) for m, rs in methods.items()}
+        stats = method_statistics(scores, reference, reps=reps)
+        steps = sorted({int(r.row["timesteps"]) for rs in methods.values() for r in rs})
+        lines += [f"### {env} ({algo}, {'/'.join(str(s) for s in steps)} timesteps)", ""]
+        versus = f"P({reference} > X) [95% CI]" if reference else "P(EDRD > X)"
+        lines += [f"| method | seeds | mean [95% CI] | IQM [95% CI] | {versus} | wall per run |", "|---|---|---|---|---|---|"]
+        for method, rs in methods.items():
+            s = stats[method]
+            poi = _ci(s["poi"], s["poi_ci"]) if "poi" in s else "–"
+            wall = np.mean([float(r.row["wall_time_s"] or np.nan) for r in rs])
+            seeds = ",".join(str(r.row["seed"]) for r in rs)
+            lines.append(f"| {method} | {s['n']} ({seeds}) | {_ci(s['mean'], s['mean_ci'])} | "
+                         f"{_ci(s['iqm'], s['iqm_ci'])} | {poi} | {wall:.0f} s |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def _curve_matrix(runs: Sequence[Run]) -> Tuple[np.ndarray, np.ndarray]:
+    """Timesteps shared by the runs' evaluations and the per-run mean returns there, [n_runs, n_t]."""
+    curves = [r.curve for r in runs if r.curve and len(r.curve.get("timesteps", [])) > 0]
+    if not curves:
+        return np.zeros(0), np.zeros((0, 0))
+    common = curves[0]["timesteps"]
+    for c in curves[1:]:
+        common = np.intersect1d(common, c["timesteps"])
+    rows = []
+    for c in curves:
+        index = {int(t): i for i, t in enumerate(c["timesteps"])}
+        rows.append([float(np.mean(c["results"][index[int(t)]])) for t in common])
+    return np.asarray(common), np.asarray(rows)
+
+
+def plot_learning_curves(runs: Sequence[Run], out_dir: str, reps: int = 2_000) -> List[str]:
+    """``curves_<env>_<algo>.png``: mean ± 95% bootstrap CI over seeds of the periodic evaluations, the
+    final evaluation marked at the end (mean ± CI over seeds). Returns the files written."""
+    plt = _pyplot()
+    written = []
+    for (env, algo), methods in _groups(runs).items():
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        for i, (method, rs) in enumerate(methods.items()):
+            colour = f"C{i}"
+            timesteps, matrix = _curve_matrix(rs)
+            if len(timesteps):
+                point, ci = _interval_estimates({method: matrix[:, None, :]}, lambda x: np.mean(x, axis=0)[0], reps)
+                ax.plot(timesteps, point[method], color=colour, label=f"{method} (n={len(matrix)})")
+                ax.fill_between(timesteps, ci[method][0], ci[method][1], color=colour, alpha=0.2)
+            final = np.array([r.row["final_mean_team_return"] for r in rs], dtype=np.float64)
+            x = float(np.mean([r.row["timesteps"] for r in rs]))
+            point, ci = _interval_estimates({method: final[:, None]}, lambda s: np.array([np.mean(s)]), reps)
+            ax.errorbar([x], point[method], yerr=[[point[method][0] - ci[method][0, 0]], [ci[method][1, 0] - point[method][0]]],
+                        fmt="*", color=colour, markersize=10, capsize=3,
+                        label=None if len(timesteps) else f"{method} (n={len(final)})")
+        ax.set_xlabel("timesteps")
+        ax.set_ylabel("true team return")
+        ax.set_title(f"{env} ({algo}): mean ± 95% CI over seeds; * final evaluation")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        path = os.path.join(out_dir, f"curves_{env}_{algo}.png")
+        fig.savefig(path, dpi=120)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def plot_demo_count(runs: Sequence[Run], out_dir: str, reps: int = 2_000) -> List[str]:
+    """``demo_count_<env>_<algo>.png`` (paper Fig. 9): final return vs the variants' declared ``n_demos``."""
+    written = []
+    for (env, algo), methods in _groups([r for r in runs if r.row.get("n_demos") is not None]).items():
+        plt = _pyplot()
+        by_reward: Dict[str, Dict[int, List[float]]] = {}
+        for rs in methods.values():
+            for r in rs:
+                by_reward.setdefault(r.row["reward"], {}).setdefault(int(r.row["n_demos"]), []).append(r.row["final_mean_team_return"])
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for reward, points in by_reward.items():
+            counts = sorted(points)
+            point, ci = _interval_estimates(
+                {str(n): np.asarray(points[n], dtype=np.float64)[:, None] for n in counts}, lambda s: np.array([np.mean(s)]), reps
+            )
+            mean = np.array([point[str(n)][0] for n in counts])
+            low = np.array([ci[str(n)][0, 0] for n in counts])
+            high = np.array([ci[str(n)][1, 0] for n in counts])
+            ax.errorbar(counts, mean, yerr=[mean - low, high - mean], marker="o", capsize=3, label=reward)
+        ax.set_xscale("log")
+        ax.set_xlabel("number of demonstrations (n_demos)")
+        ax.set_ylabel("final true team return")
+        ax.set_title(f"{env} ({algo}): mean ± 95% CI over seeds")
+        ax.legend()
+        fig.tight_layout()
+        path = os.path.join(out_dir, f"demo_count_{env}_{algo}.png")
+        fig.savefig(path, dpi=120)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def _pyplot() -> Any:
+    matplotlib = require("matplotlib", "plots")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def write_report(bench: str, out_dir: Optional[str] = None, reps: int = 10_000, plots: bool = True,
+                 argv: Sequence[str] = ()) -> Dict[str, Any]:
+    """
+    Write ``runs.csv``, ``report.md`` and the PNGs into ``out_dir`` (default: the benchmark folder).
+
+    :return: the files written and the runs found
+    """
+    from edrd_sb3.core.atomic import atomic_write_text
+    from edrd_sb3.zoo.experiment import git_commit
+
+    runs = find_runs(bench)
+    if not runs:
+        raise FileNotFoundError(f"No finished runs (summary.yml with interrupted: null) under {bench!r}.")
+    out_dir = out_dir or bench
+    os.makedirs(out_dir, exist_ok=True)
+    command = shlex.join(["python", "-m", "edrd_sb3.benchmark", *argv]) if argv else (
+        f"python -m edrd_sb3.benchmark report {shlex.quote(bench)}")
+    markdown = markdown_tables(runs, command, git_commit(), reps=reps)
+    files = {"csv": write_csv(os.path.join(out_dir, "runs.csv"), runs), "markdown": os.path.join(out_dir, "report.md")}
+    atomic_write_text(files["markdown"], markdown + "\n")
+    files["plots"] = plot_learning_curves(runs, out_dir) + plot_demo_count(runs, out_dir) if plots else []
+    return {"files": files, "runs": runs, "markdown": markdown}
