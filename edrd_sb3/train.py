@@ -61,6 +61,15 @@ def make_parser() -> argparse.ArgumentParser:
         help="torch threads (<= 0: torch's default); 1 is fastest for these small networks",
     )
     parser.add_argument("--verbose", type=int, default=1, help="0: quiet, 1: SB3 tables and evaluations")
+    hpo = parser.add_argument_group("hyperparameter search (Optuna, extra hpo; see edrd_sb3.zoo.optimize)")
+    hpo.add_argument("-optimize", "--optimize-hyperparameters", action="store_true", help="run an Optuna study instead of one run")
+    hpo.add_argument("--n-trials", type=int, default=20, help="trials of this process")
+    hpo.add_argument("--sampler", choices=("tpe", "random"), default="tpe", help="Optuna sampler")
+    hpo.add_argument("--pruner", choices=("median", "halving", "none"), default="median", help="Optuna pruner")
+    hpo.add_argument("--n-startup-trials", type=int, default=5, help="trials before the sampler and pruner act")
+    hpo.add_argument("--n-evaluations", type=int, default=10, help="periodic evaluations per trial (pruning points)")
+    hpo.add_argument("--storage", default=None, help="journal file path or RDB URL shared by cooperating processes")
+    hpo.add_argument("--study-name", default=None, help="study name (default: <algo>_<env>)")
     return parser
 
 
@@ -70,6 +79,15 @@ def main(argv: Optional[Sequence[str]] = None) -> Dict[str, Any]:
     args = make_parser().parse_args(argv)
     if args.num_threads > 0:
         th.set_num_threads(args.num_threads)
+    if args.optimize_hyperparameters:
+        from edrd_sb3.zoo.benchmark import MissingExtraError
+        from edrd_sb3.zoo.optimize import optimize
+
+        try:
+            return optimize(args, argv)
+        except MissingExtraError as err:
+            print(f"python -m edrd_sb3.train: error: {err}", file=sys.stderr)
+            sys.exit(2)
     summary = ExperimentManager(args, argv).run()
     print_summary(summary)
     return summary

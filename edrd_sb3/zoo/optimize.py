@@ -1,0 +1,255 @@
+"""Optuna hyperparameter search in rl-zoo3's shape: ``python -m edrd_sb3.train --algo ppo --env spread -optimize``.
+
+Each trial is one ordinary training run (:class:`~edrd_sb3.zoo.experiment.ExperimentManager`) whose
+sampled values are passed as ``-params`` items, so they go through the same literal-only parsing and
+land in the trial's ``config.yml``. ``--n-evaluations`` periodic evaluations on the TRUE team return
+are reported to the trial (:class:`TrialEvalCallback`); the pruner may stop a trial after any of them.
+The objective is the last periodic evaluation's mean true team return.
+
+Several processes (or machines) with the same ``--storage`` and ``--study-name`` work on one study:
+a journal file (``--storage study.log``, Optuna's ``JournalStorage`` with a ``JournalFileBackend``)
+or an RDB URL (``--storage sqlite:///study.db``, ``postgresql://...``). ``--n-trials`` counts the
+trials of this process. Keys given with ``-params`` are fixed, not sampled.
+"""
+
+import argparse
+import copy
+import csv
+import os
+from typing import Any, Callable, Dict, List, Optional, Sequence
+
+from edrd_sb3.sb3.reward_wrapper import uses_discriminator
+from edrd_sb3.sb3.team_evaluation import TeamEvalCallback
+from edrd_sb3.zoo import hyperparams as hp
+from edrd_sb3.zoo.benchmark import require
+from edrd_sb3.zoo.experiment import ExperimentManager, resolve_hyperparams
+
+
+class TrialEvalCallback(TeamEvalCallback):
+    """
+    :class:`TeamEvalCallback` that reports each evaluation's mean true team return to an Optuna trial
+    and stops training (``is_pruned``) when the trial's pruner says so.
+
+    :param trial: the ``optuna.Trial`` to report to
+    """
+
+    def __init__(self, *args: Any, trial: Any, **kwargs: Any):
+        super().__init__(*args, **kwargs)
+        self.trial = trial
+        self.eval_idx = 0
+        self.is_pruned = False
+
+    def _on_step(self) -> bool:
+        super()._on_step()
+        return not self.is_pruned
+
+    def evaluate(self) -> Dict[str, Any]:
+        results = super().evaluate()
+        self.eval_idx += 1
+        self.trial.report(self.last_mean_reward, self.eval_idx)
+        if self.trial.should_prune():
+            self.is_pruned = True
+        return results
+
+
+def sample_ppo(trial: Any) -> Dict[str, Any]:
+    """PPO (and RecurrentPPO): rl-zoo3's space, trimmed to what matters for parameter-shared MPE teams."""
+    n_steps = trial.suggest_categorical("n_steps", [32, 64, 128, 256])
+    return {
+        "n_steps": n_steps,
+        "batch_size": trial.suggest_categorical("batch_size", [256, 512, 1536, 3072]),
+        "n_epochs": trial.suggest_categorical("n_epochs", [3, 5, 10, 20]),
+        "learning_rate": trial.suggest_float("learning_rate", 1e-5, 3e-3, log=True),
+        "gamma": trial.suggest_categorical("gamma", [0.95, 0.98, 0.99, 0.995]),
+        "gae_lambda": trial.suggest_categorical("gae_lambda", [0.9, 0.95, 0.98, 1.0]),
+        "clip_range": trial.suggest_categorical("clip_range", [0.1, 0.2, 0.3]),
+        "ent_coef": trial.suggest_float("ent_coef", 1e-8, 0.05, log=True),
+        "vf_coef": trial.suggest_float("vf_coef", 0.2, 1.0),
+        "max_grad_norm": trial.suggest_categorical("max_grad_norm", [0.5, 1.0, 5.0, 10.0]),
+    }
+
+
+def sample_a2c(trial: Any) -> Dict[str, Any]:
+    return {
+        "n_steps": trial.suggest_categorical("n_steps", [5, 8, 16, 32]),
+        "learning_rate": trial.suggest_float("learning_rate", 1e-5, 3e-3, log=True),
+        "gamma": trial.suggest_categorical("gamma", [0.95, 0.98, 0.99, 0.995]),
+        "gae_lambda": trial.suggest_categorical("gae_lambda", [0.9, 0.95, 1.0]),
+        "ent_coef": trial.suggest_float("ent_coef", 1e-8, 0.05, log=True),
+        "max_grad_norm": trial.suggest_categorical("max_grad_norm", [0.5, 1.0, 5.0, 10.0]),
+    }
+
+
+def sample_edrd(trial: Any) -> Dict[str, Any]:
+    """The ``edrd:`` block: discriminator learning rate, updates per rollout, R1 penalty, loss, bonus, sign rule."""
+    return {
+        "edrd.learning_rate": trial.suggest_float("edrd.learning_rate", 1e-5, 1e-3, log=True),
+        "edrd.n_updates": trial.suggest_categorical("edrd.n_updates", [1, 2, 5, 10, 20]),
+        "edrd.grad_penalty": trial.suggest_categorical("edrd.grad_penalty", [0.0, 0.1, 1.0, 10.0]),
+        "edrd.loss": trial.suggest_categorical("edrd.loss", ["least_squares", "bce"]),
+        "edrd.bonus_coef": trial.suggest_categorical("edrd.bonus_coef", [0.0, 0.01, 0.1]),
+        "edrd.sign_aware": trial.suggest_categorical("edrd.sign_aware", [True, False]),
+    }
+
+
+SAMPLERS: Dict[str, Callable[[Any], Dict[str, Any]]] = {"ppo": sample_ppo, "recurrent_ppo": sample_ppo, "a2c": sample_a2c}
+
+
+def make_storage(url: Optional[str]) -> Any:
+    """``None`` (in memory), an RDB URL (contains ``://``) as is, else a journal file path."""
+    if url is None or "://" in url:
+        return url
+    storages = require("optuna.storages", "hpo")
+    from optuna.storages.journal import JournalFileBackend
+
+    os.makedirs(os.path.dirname(os.path.abspath(url)), exist_ok=True)
+    return storages.JournalStorage(JournalFileBackend(url))
+
+
+def make_sampler(name: str, n_startup_trials: int, seed: Optional[int] = None) -> Any:
+    optuna = require("optuna", "hpo")
+    if name == "random":
+        return optuna.samplers.RandomSampler(seed=seed)
+    if name == "tpe":
+        return optuna.samplers.TPESampler(n_startup_trials=n_startup_trials, seed=seed, multivariate=True)
+    raise hp.HyperparameterError(f"Unknown sampler {name!r}; choose tpe or random.")
+
+
+def make_pruner(name: str, n_startup_trials: int, n_evaluations: int) -> Any:
+    optuna = require("optuna", "hpo")
+    if name == "median":
+        return optuna.pruners.MedianPruner(n_startup_trials=n_startup_trials, n_warmup_steps=n_evaluations // 3)
+    if name == "halving":
+        return optuna.pruners.SuccessiveHalvingPruner(min_resource=1, reduction_factor=4, min_early_stopping_rate=0)
+    if name == "none":
+        return optuna.pruners.NopPruner()
+    raise hp.HyperparameterError(f"Unknown pruner {name!r}; choose median, halving or none.")
+
+
+class _FixedKeys:
+    """A trial whose ``suggest_*`` return ``None`` (and record nothing) for the keys fixed with ``-params``."""
+
+    def __init__(self, trial: Any, fixed: Sequence[str]):
+        self.trial, self.fixed = trial, set(fixed)
+
+    def __getattr__(self, name: str) -> Callable[..., Any]:
+        suggest = getattr(self.trial, name)
+        return lambda key, *args, **kwargs: None if key in self.fixed else suggest(key, *args, **kwargs)
+
+
+def sample_params(trial: Any, algo: str, uses_edrd: bool, fixed: Sequence[str]) -> Dict[str, Any]:
+    """The trial's values; the keys fixed on the command line are neither sampled nor recorded."""
+    proxy = _FixedKeys(trial, fixed)
+    params = dict(SAMPLERS[algo](proxy))
+    if uses_edrd:
+        params.update(sample_edrd(proxy))
+    return {k: v for k, v in params.items() if v is not None}
+
+
+def zoo_entry(env: str, params: Dict[str, Any]) -> str:
+    """A ready-to-paste zoo YAML entry (dotted keys become the ``edrd:`` block)."""
+    entry: Dict[str, Any] = {}
+    for key, value in params.items():
+        block, dot, sub = key.partition(".")
+        if dot:
+            entry.setdefault(block, {})[sub] = value
+        else:
+            entry[key] = value
+    return hp.dump_yaml({env: entry})
+
+
+def write_trials_csv(path: str, study: Any) -> str:
+    """Every trial of the study: number, state, value, the values reported, params."""
+    from edrd_sb3.core.atomic import atomic_path
+
+    trials = study.get_trials(deepcopy=False)
+    param_names = sorted({k for t in trials for k in t.params})
+    with atomic_path(path, suffix=".csv") as tmp:
+        with open(tmp, "w", newline="", encoding="utf-8") as f:
+            writer = csv.writer(f)
+            writer.writerow(["number", "state", "value", "n_evaluations", "last_step", "duration_s", *param_names])
+            for t in trials:
+                duration = t.duration.total_seconds() if t.duration is not None else ""
+                steps = sorted(t.intermediate_values)
+                writer.writerow(
+                    [t.number, t.state.name, "" if t.value is None else t.value, len(steps), steps[-1] if steps else "",
+                     duration, *[t.params.get(k, "") for k in param_names]]
+                )
+    return path
+
+
+def optimize(args: argparse.Namespace, argv: Sequence[str]) -> Dict[str, Any]:
+    """
+    Run ``args.n_trials`` trials of the study ``args.study_name`` and print the best one as a zoo entry.
+
+    :param args: train's parsed command line (with the ``-optimize`` flags)
+    :param argv: the raw arguments (recorded in each trial's ``command.txt``)
+    :return: the best trial's number, value and params, and the files written
+    """
+    optuna = require("optuna", "hpo")
+    base = copy.deepcopy(args)
+    if base.trained_agent:
+        raise hp.HyperparameterError("-optimize starts fresh trials; leave -i out.")
+    hyperparams = resolve_hyperparams(copy.deepcopy(base), None)
+    algo, env = hp.canonical_algo(base.algo or "ppo"), base.env
+    if algo not in SAMPLERS:
+        raise hp.HyperparameterError(f"No search space for {algo}; -optimize knows {', '.join(SAMPLERS)}.")
+    edrd = hyperparams["edrd"]
+    uses_edrd = uses_discriminator(edrd["mode"], edrd["bonus_coef"])
+    fixed = fixed_keys(base.hyperparams)
+    n_evaluations = max(1, int(args.n_evaluations))
+    eval_freq = max(1, int(hyperparams["n_timesteps"]) // n_evaluations)
+    study_name = args.study_name or f"{algo}_{env}"
+    folder = os.path.join(base.log_folder, "optimize", study_name)
+    optuna.logging.set_verbosity(optuna.logging.WARNING if base.verbose < 1 else optuna.logging.INFO)
+    study = optuna.create_study(
+        study_name=study_name,
+        storage=make_storage(args.storage),
+        sampler=make_sampler(args.sampler, args.n_startup_trials),
+        pruner=make_pruner(args.pruner, args.n_startup_trials, n_evaluations),
+        direction="maximize",
+        load_if_exists=True,
+    )
+
+    def objective(trial: Any) -> float:
+        params = sample_params(trial, algo, uses_edrd, fixed)
+        trial_args = copy.deepcopy(base)
+        trial_args.hyperparams = list(base.hyperparams) + [f"{k}:{v!r}" for k, v in params.items()]
+        trial_args.log_folder = os.path.join(folder, f"trial_{trial.number}")
+        trial_args.eval_freq, trial_args.final_eval_episodes = eval_freq, 0
+        manager = ExperimentManager(trial_args, list(argv))
+        manager.eval_callback_class = lambda *a, **kw: TrialEvalCallback(*a, trial=trial, **kw)
+        manager.setup()
+        manager.learn()
+        manager.finish()
+        callback = manager.eval_callback
+        if callback.is_pruned:
+            raise optuna.TrialPruned()
+        if callback.eval_idx == 0:
+            callback.evaluate()  # a budget shorter than one evaluation period still gets a value
+        return float(callback.last_mean_reward)
+
+    study.optimize(objective, n_trials=int(args.n_trials), gc_after_trial=True)
+    csv_path = write_trials_csv(os.path.join(folder, "trials.csv"), study)
+    complete = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
+    result: Dict[str, Any] = {"study_name": study_name, "n_trials": len(study.trials), "trials_csv": csv_path}
+    if not complete:
+        print(f"No trial of {study_name} has completed yet; all trials: {csv_path}")
+        return result
+    best = study.best_trial
+    entry = zoo_entry(env, best.params)
+    from edrd_sb3.core.atomic import atomic_write_text
+
+    entry_path = os.path.join(folder, "best.yml")
+    atomic_write_text(entry_path, f"# best of {len(study.trials)} trials of {study_name}: trial {best.number}, "
+                                  f"mean true team return {best.value:.4g}\n{entry}")
+    print(f"\nBest trial {best.number} of {len(study.trials)}: mean true team return {best.value:.4g}")
+    print(f"Zoo entry for zoo_configs/{algo}.yml (also in {entry_path}):\n\n{entry}")
+    print(f"All trials: {csv_path}")
+    result.update(best_number=best.number, best_value=best.value, best_params=dict(best.params), best_yml=entry_path)
+    return result
+
+
+def fixed_keys(items: List[str]) -> List[str]:
+    """The keys of ``-params`` items (``edrd.loss:bce`` -> ``edrd.loss``)."""
+    return [item.partition(":")[0].strip() for item in items]
