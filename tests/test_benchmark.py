@@ -1,0 +1,210 @@
+"""Benchmark grids (local and Ray), their report, Optuna HPO and the t-SNE analysis, with tiny budgets."""
+
+import csv
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import yaml
+
+from edrd_sb3 import benchmark, collect_demonstrations, save_demonstrations, train
+from edrd_sb3.zoo import benchmark as bm
+from edrd_sb3.zoo import report
+from edrd_sb3.zoo.runs import RunPaths
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ENV = {**os.environ, "PYTHONPATH": ROOT}
+# 2 copies x 3 agents x 32 steps = 192 timesteps per rollout; 2 rollouts, one periodic evaluation each.
+TINY = "-n 384 --verbose 0 --eval-freq 192 --eval-episodes 2 --final-eval-episodes 3 --save-freq 192 " \
+       "-params n_envs:2 n_steps:32 batch_size:96 n_epochs:1 edrd.n_updates:2 edrd.batch_size:64"
+
+
+@pytest.fixture(scope="module")
+def tiny_demos(tmp_path_factory):
+    path = tmp_path_factory.mktemp("demos") / "spread.npz"
+    return save_demonstrations(str(path), collect_demonstrations("spread", 50, seed=0, progress=False))
+
+
+def grid_args(bench, demos, *extra):
+    return ["run", "-o", str(bench), "--env", "spread", "--reward", "edrd", "team", "--seeds", "0",
+            "--train-args", f"{TINY} --demos {demos}", "--no-progress", *extra]
+
+
+def train_commands(cell_folder):
+    """The train command lines a cell's log records (one per invocation that ran it)."""
+    path = os.path.join(cell_folder, bm.TRAIN_LOG)
+    return [line for line in open(path, encoding="utf-8") if line.startswith("$ ")] if os.path.isfile(path) else []
+
+
+@pytest.fixture(scope="module")
+def local_bench(tmp_path_factory, tiny_demos):
+    """A two-cell grid stopped after the first cell, with the second cell part-way (as if killed), then resumed."""
+    bench = tmp_path_factory.mktemp("bench")
+    mp = pytest.MonkeyPatch()
+    mp.setenv("PYTHONPATH", ROOT)  # the cells' train processes import this checkout
+    try:
+        first = benchmark.main(grid_args(bench, tiny_demos, "--max-cells", "1", "--jobs", "1"))
+        team = bm.Cell("spread", "ppo", "team", bm.Variant(), 0)
+        # A killed train of the second cell: a checkpoint at 192 timesteps, no final model, no summary.
+        cell_folder = os.path.join(str(bench), team.name)
+        command = bm.train_command(team, cell_folder, f"{TINY} --demos {tiny_demos}".split())
+        subprocess.run(command, check=True, env=ENV, stdout=subprocess.DEVNULL)
+        partial = RunPaths(os.path.join(cell_folder, "ppo", "spread_1"), "spread")
+        for path in (partial.final_model, partial.summary, partial.checkpoint(384)):
+            os.remove(path)
+        second = benchmark.main(grid_args(bench, tiny_demos))
+        third = benchmark.main(grid_args(bench, tiny_demos))
+    finally:
+        mp.undo()
+    return {"bench": str(bench), "first": first, "second": second, "third": third, "partial": partial}
+
+
+def test_local_grid_resumes_only_the_missing_cell(local_bench):
+    bench, first, second, third = (local_bench[k] for k in ("bench", "first", "second", "third"))
+    assert first.finished == ["spread-ppo-edrd-s0"] and first.pending == ["spread-ppo-team-s0"]
+    assert second.skipped == ["spread-ppo-edrd-s0"] and second.finished == ["spread-ppo-team-s0"] and not second.failed
+    assert third.skipped == ["spread-ppo-edrd-s0", "spread-ppo-team-s0"] and not third.finished
+    assert len(train_commands(os.path.join(bench, "spread-ppo-edrd-s0"))) == 1  # never re-run
+    # the interrupted cell continued its snapshot with -i, in a new run folder of the same cell
+    team_folder = os.path.join(bench, "spread-ppo-team-s0")
+    (resumed,) = train_commands(team_folder)
+    assert f"-i {local_bench['partial'].root}" in resumed
+    summary = yaml.safe_load(open(os.path.join(team_folder, "ppo", "spread_2", "summary.yml")))
+    assert summary["interrupted"] is None and summary["num_timesteps"] == 384 and summary["reward"] == "team"
+    args = yaml.safe_load(open(os.path.join(team_folder, "ppo", "spread_2", "args.yml")))
+    assert args["continues_run"] == os.path.abspath(local_bench["partial"].root)
+    state = yaml.safe_load(open(os.path.join(team_folder, bm.CELL_STATE)))
+    assert state["status"] == "done" and state["run_folder"].endswith("spread_2")
+
+
+def test_report_rows_and_table(local_bench, tmp_path):
+    out = benchmark.main(["report", local_bench["bench"], "-o", str(tmp_path), "--reps", "200"])
+    rows = list(csv.DictReader(open(tmp_path / "runs.csv")))
+    assert [(r["env"], r["algo"], r["reward"], r["variant"], r["seed"], r["timesteps"]) for r in rows] == [
+        ("spread", "ppo", "edrd", "default", "0", "384"), ("spread", "ppo", "team", "default", "0", "384"),
+    ]
+    assert rows[1]["run_folder"] == os.path.join("spread-ppo-team-s0", "ppo", "spread_2")  # the finished run only
+    assert all(np.isfinite(float(r["final_mean_team_return"])) and r["final_mean_collisions"] != "" for r in rows)
+    markdown = (tmp_path / "report.md").read_text()
+    assert "### spread (ppo, 384 timesteps)" in markdown and "python -m edrd_sb3.benchmark report" in markdown
+    assert "| edrd | 1 (0) |" in markdown and "| team | 1 (0) |" in markdown
+    assert (tmp_path / "curves_spread_ppo.png").stat().st_size > 0 and out["files"]["plots"]
+
+
+def fake_run(bench, cell, final, curve):
+    """A finished cell without training: the files report reads."""
+    paths = RunPaths(os.path.join(bench, cell.name, cell.algo, f"{cell.env}_1"), cell.env)
+    os.makedirs(paths.root)
+    summary = {"env": cell.env, "algo": cell.algo, "reward": cell.reward, "seed": cell.seed, "num_timesteps": 1000,
+               "final_mean_team_return": final, "final_std_team_return": 1.0, "interrupted": None, "wall_time_s": 10.0,
+               "final_metrics": {"collisions": {"mean": 0.5, "std": 0.1}}}
+    open(paths.summary, "w").write(yaml.safe_dump(summary))
+    np.savez(paths.evaluations, timesteps=np.array([500, 1000]), results=np.array([[curve, curve], [final, final]]))
+    bm.write_state(bench, cell, "done")
+
+
+def test_report_statistics_on_a_fixture(tmp_path):
+    bench = str(tmp_path / "bench")
+    for seed in range(3):
+        fake_run(bench, bm.Cell("spread", "ppo", "edrd", bm.Variant(), seed), -20.0 - seed, -40.0)
+        fake_run(bench, bm.Cell("spread", "ppo", "team", bm.Variant(), seed), -40.0 - seed, -45.0)
+        fake_run(bench, bm.Cell("spread", "ppo", "edrd", bm.Variant("n10", n_demos=10), seed), -30.0 - seed, -45.0)
+    # an interrupted run is no row
+    os.makedirs(os.path.join(bench, "x", "ppo", "spread_1"))
+    open(os.path.join(bench, "x", "ppo", "spread_1", "summary.yml"), "w").write("interrupted: SIGTERM\nenv: spread\n")
+    result = report.write_report(bench, reps=500)
+    assert len(result["runs"]) == 9
+    stats = report.method_statistics(
+        {"edrd": np.array([-20.0, -21.0, -22.0]), "team": np.array([-40.0, -41.0, -42.0])}, "edrd", reps=500
+    )
+    assert stats["edrd"]["mean"] == pytest.approx(-21.0) and stats["edrd"]["iqm"] == pytest.approx(-21.0)
+    assert -22.0 <= stats["edrd"]["mean_ci"][0] <= -21.0 <= stats["edrd"]["mean_ci"][1] <= -20.0
+    assert stats["team"]["poi"] == pytest.approx(1.0) and "poi" not in stats["edrd"]
+    assert "| team | 3 (0,1,2) | -41.00" in result["markdown"] and "| 1.00 [1.00, 1.00] |" in result["markdown"]
+    assert "| edrd + n10 | 3 (0,1,2) | -31.00" in result["markdown"]
+    assert os.path.isfile(os.path.join(bench, "demo_count_spread_ppo.png"))
+
+
+def test_grid_file_and_errors(tmp_path, capsys, monkeypatch):
+    grid = bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", "spread_main.yml"))
+    names = [c.name for c in grid.cells()]
+    assert len(names) == 20 and "spread-ppo-team-bc500-s4" in names and "spread-ppo-edrd-bc500-s0" not in names
+    demo_grid = bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", "spread_demo_count.yml"))
+    assert [v.n_demos for v in demo_grid.variants] == [10, 100, 1000, 10000] and len(demo_grid.cells()) == 12
+    assert len(bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", "communication_main.yml")).cells()) == 9
+    assert bm.parse_variant("bc500=--bc-epochs 500").args == ("--bc-epochs", "500")
+    bad = tmp_path / "bad.yml"
+    bad.write_text("envs: [spread]\nrewards: [edrd, nonsense]\n")
+    monkeypatch.setattr(sys, "argv", ["benchmark", "run", str(bad), "-o", str(tmp_path / "b")])
+    with pytest.raises(SystemExit) as exit_info:
+        benchmark.cli()
+    err = capsys.readouterr().err
+    assert exit_info.value.code == 2 and err.count("\n") == 1 and "error: Unknown reward mode(s) ['nonsense']" in err
+    with pytest.raises(bm.MissingExtraError, match=r"pip install 'edrd_sb3\[hpo\]'"):
+        bm.require("optuna_is_not_installed_here", "hpo")
+
+
+def test_ray_grid_returns_results_as_data(tmp_path, tiny_demos, monkeypatch):
+    pytest.importorskip("ray", reason="the Ray executor needs the `cluster` extra: pip install -e '.[cluster]'")
+    monkeypatch.setenv("PYTHONPATH", ROOT)
+    bench = tmp_path / "bench"
+    result = benchmark.main(grid_args(bench, tiny_demos, "--ray-address", "local", "--jobs", "2"))
+    assert sorted(result.finished) == ["spread-ppo-edrd-s0", "spread-ppo-team-s0"] and not result.failed
+    run = bench / "spread-ppo-team-s0" / "ppo" / "spread_1"
+    # no shared storage: only the returned data was written here, not the worker's run folder
+    assert sorted(os.listdir(run)) == ["evaluations.npz", "summary.yml"]
+    assert yaml.safe_load((run / "summary.yml").read_text())["num_timesteps"] == 384
+    assert len(np.load(run / "evaluations.npz")["timesteps"]) == 2
+    rows = report.find_runs(str(bench))
+    assert [(r.row["reward"], r.row["timesteps"]) for r in rows] == [("edrd", 384), ("team", 384)]
+
+
+OPTIMIZE = ["--env", "spread", "-optimize", "--n-startup-trials", "1", "--n-evaluations", "2", "--eval-episodes", "2",
+            "-n", "384", "--verbose", "0", "-params", "n_envs:2", "n_steps:32", "batch_size:96", "n_epochs:1"]
+
+
+def test_optuna_study_continued_by_a_second_process(tmp_path, tiny_demos):
+    optuna = pytest.importorskip("optuna", reason="HPO needs the `hpo` extra: pip install -e '.[hpo]'")
+    storage = str(tmp_path / "study.log")
+    common = OPTIMIZE + ["--demos", tiny_demos, "-f", str(tmp_path), "--storage", storage, "--study-name", "s"]
+    first = train.main(common + ["--n-trials", "3"])
+    assert first["n_trials"] == 3
+    proc = subprocess.run([sys.executable, "-m", "edrd_sb3.train", *common, "--n-trials", "2", "--pruner", "none"],
+                          env=ENV, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "Zoo entry for zoo_configs/ppo.yml" in proc.stdout
+    study = optuna.load_study(study_name="s", storage=optuna.storages.JournalStorage(
+        optuna.storages.journal.JournalFileBackend(storage)))
+    assert len(study.trials) == 5 and len({t.number for t in study.trials}) == 5
+    # -params keys are fixed, not sampled; the edrd block is searched
+    assert "n_steps" not in study.best_trial.params and "edrd.grad_penalty" in study.best_trial.params
+    rows = list(csv.DictReader(open(tmp_path / "optimize" / "s" / "trials.csv")))
+    assert len(rows) == 5 and all(r["state"] == "COMPLETE" and r["n_evaluations"] == "2" for r in rows)
+    best = yaml.safe_load(open(tmp_path / "optimize" / "s" / "best.yml"))
+    assert set(best) == {"spread"} and "grad_penalty" in best["spread"]["edrd"]
+
+
+def test_optuna_prunes_on_the_evaluations(tmp_path, tiny_demos, monkeypatch):
+    optuna = pytest.importorskip("optuna", reason="HPO needs the `hpo` extra: pip install -e '.[hpo]'")
+    from edrd_sb3.zoo import optimize
+
+    # every team return is below 1e9: each trial is pruned at its first evaluation
+    monkeypatch.setattr(optimize, "make_pruner", lambda *a: optuna.pruners.ThresholdPruner(lower=1e9))
+    result = train.main(OPTIMIZE + ["--demos", tiny_demos, "-f", str(tmp_path), "--n-trials", "2"])
+    rows = list(csv.DictReader(open(result["trials_csv"])))
+    assert [r["state"] for r in rows] == ["PRUNED", "PRUNED"] and all(r["n_evaluations"] == "1" for r in rows)
+    assert "best_value" not in result
+
+
+def test_tsne_writes_a_png(local_bench, tmp_path):
+    pytest.importorskip("sklearn", reason="t-SNE needs the `analysis` extra: pip install -e '.[analysis]'")
+    runs = [os.path.join(local_bench["bench"], "spread-ppo-edrd-s0", "ppo", "spread_1"),
+            os.path.join(local_bench["bench"], "spread-ppo-team-s0", "ppo", "spread_2")]
+    out = tmp_path / "tsne.png"
+    distances = benchmark.main(["tsne", f"edrd={runs[0]}", f"team={runs[1]}", "-o", str(out), "--n-pairs", "90"])
+    assert out.stat().st_size > 0 and set(distances) == {"edrd", "team"}
+    assert all(np.isfinite(d) and d > 0 for d in distances.values())
+    assert report.energy_distance(np.zeros((5, 2)), np.zeros((4, 2))) == pytest.approx(0.0)
