@@ -36,7 +36,7 @@ def make_parser() -> argparse.ArgumentParser:
     run.add_argument("--variant", action="append", default=None, metavar="NAME=ARGS",
                      help="named extra train args, e.g. bc500='--bc-epochs 500' (repeatable)")
     run.add_argument("--train-args", default=None, help="extra train args of every cell, one quoted string, e.g. '-n 200000'")
-    run.add_argument("--jobs", type=int, default=None, help="local train processes at once (default: one per core)")
+    run.add_argument("--jobs", type=int, default=None, help="local train processes at once (default: one per core); with --ray-address local: the Ray instance's CPUs")
     run.add_argument("--ray-address", default=None, help="run cells as Ray tasks: auto, ray://host:port or local")
     run.add_argument("--storage-path", default=None, help="with Ray: a folder every node sees, where the cells run")
     run.add_argument("--max-cells", type=int, default=None, help="run at most that many unfinished cells, then stop")
