@@ -13,7 +13,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PACKAGE = "edrd_sb3"
 LAYERS = ("core", "envs", "experts", "data", "sb3", "zoo", "cli", "top")
 LIBRARY = LAYERS[: LAYERS.index("cli")]
-CLI_MODULES = ("train", "evaluate", "collect", "plot")
+CLI_MODULES = ("train", "evaluate", "collect", "plot", "benchmark")
 
 
 def layer_of(module: str) -> Optional[str]:

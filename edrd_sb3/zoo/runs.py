@@ -117,6 +117,11 @@ class RunPaths:
     def evaluations(self) -> str:
         return os.path.join(self.root, EVALUATIONS_FILE)
 
+    @property
+    def summary(self) -> str:
+        """Written by ``ExperimentManager.finish``: its presence with ``interrupted: null`` marks a finished run."""
+        return os.path.join(self.root, "summary.yml")
+
 
 def run_env_kwargs(paths: RunPaths) -> Dict[str, Any]:
     """The env kwargs a run was trained with: ``config.yml``'s ``env_kwargs`` overridden by ``args.yml``'s."""
