@@ -80,6 +80,20 @@ class TeamLayout:
         """Team (env copy) index of every slot."""
         return np.repeat(np.arange(self.n_teams), self.n_agents)
 
+    def describe(self) -> str:
+        """One line per agent type: its agents and their slots (``slot = copy * n_agents + agent``)."""
+        lines = [
+            f"TeamLayout: {self.n_teams} copies x {self.n_agents} agents = {self.num_envs} slots "
+            f"(slot = copy * {self.n_agents} + agent), {len(self.type_names)} agent type(s), one discriminator each"
+        ]
+        for type_id, name in enumerate(self.type_names):
+            agents = np.flatnonzero(self.agent_type_ids == type_id)
+            slots = np.flatnonzero(self.slot_type_ids == type_id)
+            shown = ", ".join(str(s) for s in slots[:8]) + (", ..." if len(slots) > 8 else "")
+            members = ", ".join(f"{self.agent_names[a]} (agent {a})" for a in agents)
+            lines.append(f"  type {name!r}: {members}; slots {shown}")
+        return "\n".join(lines)
+
     def to_teams(self, per_slot: np.ndarray) -> np.ndarray:
         """Reshape ``(num_envs, ...)`` into ``(n_teams, n_agents, ...)``."""
         return per_slot.reshape(self.n_teams, self.n_agents, *per_slot.shape[1:])

@@ -1,9 +1,16 @@
-"""Named environments with their defaults, their built-in expert and their evaluation metrics."""
+"""Named environments with their defaults, their built-in expert and their evaluation metrics.
 
+An env is named either by its registry name (``"spread"``, or one registered by a module given to
+:func:`import_env_modules`, the CLIs' ``--import``) or by the import path of a factory,
+``"my_pkg.my_module:make_env"`` (the CLIs' ``--env``), which :func:`get_env_spec` registers on first use.
+"""
+
+import dataclasses
 import difflib
 import importlib
+import re
 from dataclasses import dataclass, field
-from typing import Any, Callable, Dict, List, Optional, Union
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 from pettingzoo.utils.env import ParallelEnv
 
@@ -30,6 +37,8 @@ class EnvSpec:
         env, or its import path ``"package.module:attribute"`` (see :func:`resolve_callable`)
     :param episode_metrics: metrics read off the env after the last step of an episode
     :param description: one line shown in listings and error messages
+    :param agent_types: type of each agent in ``possible_agents`` order (agents of one type share a
+        discriminator); default: the agent name without its ``_<index>`` suffix
     """
 
     name: str
@@ -38,6 +47,11 @@ class EnvSpec:
     expert: Optional[ExpertRef] = None
     episode_metrics: Optional[MetricsFn] = None
     description: str = ""
+    agent_types: Optional[Sequence[str]] = None
+
+    def __post_init__(self) -> None:
+        if self.agent_types is not None:
+            self.agent_types = tuple(str(t) for t in self.agent_types)
 
     def make(self, **overrides: Any) -> ParallelEnv:
         kwargs = {**self.default_kwargs, **overrides}
@@ -59,7 +73,10 @@ class EnvSpec:
         :return: an :class:`~edrd_sb3.experts.base.Expert`
         """
         if self.expert is None:
-            raise ValueError(f"The env {self.name!r} has no built-in expert.")
+            raise ValueError(
+                f"The env {self.name!r} has no built-in expert: register it with EnvSpec(expert=...), or pass "
+                "demonstrations (--demos) or a trained model (--expert model.zip)."
+            )
         factory = resolve_callable(self.expert) if isinstance(self.expert, str) else self.expert
         return factory(env)
 
@@ -91,6 +108,13 @@ def resolve_callable(ref: str) -> Callable[..., Any]:
     return target
 
 
+class UnknownEnvError(KeyError):
+    """An env name that is not registered, or an import path (``--env``/``--import``) that cannot be used."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
+
+
 _REGISTRY: Dict[str, EnvSpec] = {}
 
 
@@ -103,18 +127,78 @@ def register_env(spec: EnvSpec, overwrite: bool = False) -> EnvSpec:
 
 
 def list_envs() -> List[str]:
-    """Names of all registered environments."""
-    return sorted(_REGISTRY)
+    """Names of all registered environments (import-path references used so far excluded)."""
+    return sorted(name for name in _REGISTRY if not is_env_reference(name))
+
+
+def is_env_reference(name: str) -> bool:
+    """Whether ``name`` is the import path of a factory (``"pkg.module:make_env"``), not a registry name."""
+    return ":" in name
+
+
+def env_folder_name(name: str) -> str:
+    """
+    The env's part of a run folder name: a registry name as it is, an import path made
+    filesystem-safe (``"my_pkg.envs:make_env"`` -> ``"my_pkg-envs-make_env"``).
+    """
+    if is_env_reference(name) or "/" in name or "\\" in name:
+        return re.sub(r"[^A-Za-z0-9_-]+", "-", name).strip("-")
+    return name
+
+
+def import_env_modules(modules: Sequence[str]) -> None:
+    """
+    Import the modules that register envs (the CLIs' ``--import``), before the registry is read.
+
+    :param modules: dotted module names, e.g. ``["my_pkg.envs"]``
+    :raises UnknownEnvError: naming the module and what to check when one cannot be imported
+    """
+    for module in modules:
+        try:
+            importlib.import_module(module)
+        except ImportError as e:
+            raise UnknownEnvError(
+                f"Cannot import {module!r} (--import): {e}. Run from the folder that contains it (python -m "
+                "edrd_sb3.<cli> puts the current folder on the path), add that folder to PYTHONPATH or pip install it."
+            ) from e
+
+
+def _spec_of_reference(ref: str) -> EnvSpec:
+    """The spec of the factory named by ``ref``: the one its module registered, if any, under the name ``ref``."""
+    try:
+        factory = resolve_callable(ref)
+    except (ImportError, ValueError, TypeError) as e:
+        raise UnknownEnvError(
+            f"Cannot use --env {ref!r}: {e} Give the import path of a callable returning a PettingZoo ParallelEnv "
+            "(package.module:make_env, importable from the current folder or PYTHONPATH) or a registered name "
+            f"({', '.join(list_envs())})."
+        ) from e
+    registered = [spec for spec in _REGISTRY.values() if spec.factory is factory and not is_env_reference(spec.name)]
+    if registered:
+        # Its module registered it (with an expert, metrics, agent types): the same env under this name.
+        return dataclasses.replace(registered[0], name=ref)
+    return EnvSpec(name=ref, factory=factory, description=f"factory {ref}")
 
 
 def get_env_spec(name: str) -> EnvSpec:
-    """The spec registered as ``name``; an unknown name raises with the known names and the closest."""
-    try:
+    """
+    The spec registered as ``name``. An import path ``"package.module:make_env"`` is resolved (imported,
+    never evaluated) and registered under that name on first use; if its module registered the factory
+    itself, the spec carries that registration's expert, metrics, defaults and agent types.
+
+    :raises UnknownEnvError: for an unknown name (with the known names and the closest) or an import
+        path that does not resolve to a callable
+    """
+    if name in _REGISTRY:
         return _REGISTRY[name]
-    except KeyError:
-        close = difflib.get_close_matches(name, list_envs(), n=1)
-        hint = f" Did you mean {close[0]!r}?" if close else ""
-        raise KeyError(f"Unknown env {name!r}.{hint} Known envs: {', '.join(list_envs())}.") from None
+    if is_env_reference(name):
+        return register_env(_spec_of_reference(name))
+    close = difflib.get_close_matches(name, list_envs(), n=1)
+    hint = f" Did you mean {close[0]!r}?" if close else ""
+    raise UnknownEnvError(
+        f"Unknown env {name!r}.{hint} Known envs: {', '.join(list_envs())}. For your own env pass "
+        "--env package.module:make_env, or --import the module that registers it."
+    )
 
 
 def make_parallel_env(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = None) -> ParallelEnv:
@@ -155,5 +239,22 @@ def pad_if_heterogeneous(par_env: ParallelEnv) -> ParallelEnv:
 
 
 def env_spec_or_none(env: EnvLike) -> Optional[EnvSpec]:
-    """The registry spec when ``env`` is a registered name, else ``None``."""
+    """The registry spec when ``env`` is a registered name or an import path, else ``None``."""
     return get_env_spec(env) if isinstance(env, str) else None
+
+
+def env_agent_types(env: EnvLike, agent_names: Sequence[str], agent_types: Optional[Sequence[str]] = None) -> Tuple[str, ...]:
+    """
+    The agent types of ``env``: ``agent_types`` if given, else the spec's, else ``()`` (meaning: from
+    the agent names, see :func:`edrd_sb3.core.layout.default_agent_type`).
+
+    :raises ValueError: when the number of types does not match the agents
+    """
+    spec = env_spec_or_none(env)
+    types = tuple(agent_types) if agent_types else tuple((spec.agent_types if spec else None) or ())
+    if types and len(types) != len(agent_names):
+        raise ValueError(
+            f"Got {len(types)} agent types {list(types)} for the {len(agent_names)} agents {list(agent_names)}: "
+            "give one type per agent, in possible_agents order."
+        )
+    return types

@@ -19,6 +19,7 @@ EXPECTED_INTERNALS: Tuple[Tuple[str, str, str, Tuple[str, ...]], ...] = (
     ("supersuit.vector", "ProcConcatVec", "_receive_info", ()),
     ("supersuit.vector", "ConcatVecEnv", "__init__", ("vec_envs",)),
     ("supersuit.vector", "MarkovVectorEnv", "__init__", ("par_env",)),
+    ("supersuit.vector.sb3_vector_wrapper", "SB3VecEnvWrapper", "__init__", ("venv",)),
     ("stable_baselines3.common.buffers", "BaseBuffer", "__init__", ("pos", "buffer_size")),
     ("stable_baselines3.common.policies", "ActorCriticPolicy", "_build", ("mlp_extractor", "value_net", "vf_features_extractor")),
     ("stable_baselines3.common.torch_layers", "MlpExtractor", "__init__", ("value_net",)),
@@ -122,6 +123,27 @@ def reset_subprocess_copies(
         pipe.send(("reset", (seed, None)))
     infos = _attr(venv, "_receive_info")()
     return np.array(_attr(venv, "observations_buffers"), copy=True), copy.deepcopy(infos)
+
+
+def supersuit_vector_env(venv: Any) -> Any:
+    """
+    SuperSuit's gymnasium-style vectorised env behind ``venv``: ``concat_vec_envs_v1(...)``'s output
+    with ``base_class="gymnasium"`` itself, with ``base_class="stable_baselines3"`` the env its SB3
+    wrapper holds.
+
+    :raises TypeError: when ``venv`` is neither, saying what to pass
+    """
+    from supersuit.vector import ConcatVecEnv, ProcConcatVec
+    from supersuit.vector.sb3_vector_wrapper import SB3VecEnvWrapper
+
+    inner = _attr(venv, "venv") if isinstance(venv, SB3VecEnvWrapper) else venv
+    if not isinstance(inner, (ConcatVecEnv, ProcConcatVec)):
+        raise TypeError(
+            f"Expected the output of SuperSuit's concat_vec_envs_v1(..., base_class='stable_baselines3' or "
+            f"'gymnasium'), got {type(venv).__name__}. Repair it before wrapping it (VecMonitor, VecNormalize, ...), "
+            "or build the VecEnv with edrd_sb3.make_vec_env."
+        )
+    return inner
 
 
 def in_process_parallel_envs(venv: Any) -> List[Any]:

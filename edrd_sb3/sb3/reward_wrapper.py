@@ -1,9 +1,10 @@
 """``EDRDRewardWrapper``: rewrites the team reward of each slot into the agent's EDRD share."""
 
-from typing import Any, Optional, Sequence, Union
+import warnings
+from typing import Any, List, Optional, Sequence, Set, Union
 
 import numpy as np
-from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
+from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper, VecNormalize
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepReturn
 
 from edrd_sb3.core.decomposition import DEFAULT_EPS, imitation_rewards, normalize_weights, reward_shares, rewards_from_shares
@@ -11,6 +12,11 @@ from edrd_sb3.core.layout import TeamLayout, make_layout
 from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.demonstrations import Demonstrations, load_demonstrations, validate_demonstrations
 from edrd_sb3.sb3.vec_env import PettingZooVecEnv, find_wrapper, team_rewards
+
+REPAIR_HINT = (
+    "build the VecEnv with edrd_sb3.make_vec_env, or pass SuperSuit's concat_vec_envs_v1(...) output through "
+    "edrd_sb3.repair_vec_env(venv, n_agents=...) before wrapping it"
+)
 
 # edrd: shares from the discriminator; team: R unchanged (IPPO); uniform: every share 1/n (the
 # scale of EDRD without its information); gail: -log(1 - D), R ignored.
@@ -27,15 +33,31 @@ def resolve_layout(
     layout: Optional[TeamLayout] = None,
     n_agents: Optional[int] = None,
     agent_types: Optional[Sequence[str]] = None,
+    demonstrations: Optional[Demonstrations] = None,
 ) -> TeamLayout:
-    """The slot layout of ``venv``: given, else the one :func:`make_vec_env` recorded, else built
-    from ``n_agents`` / ``agent_types``."""
+    """
+    The slot layout of ``venv``: ``layout`` if given, else the one :func:`make_vec_env` recorded, else
+    built from ``n_agents`` / ``agent_types``. Without ``agent_types`` (and without a recorded layout),
+    the agent names and types come from the demonstrations' ``meta`` when they list one per agent.
+    """
     if layout is None:
         base = find_wrapper(venv, PettingZooVecEnv)
         if base is not None and n_agents is None and agent_types is None:
             layout = base.layout
         else:
-            layout = make_layout(venv.num_envs, n_agents=n_agents, agent_types=agent_types)
+            names = None
+            meta = demonstrations.meta if demonstrations is not None else {}
+            count = n_agents if n_agents is not None else (len(agent_types) if agent_types is not None else None)
+            if count is None and base is not None:
+                count = base.layout.n_agents
+            saved_names, saved_types = meta.get("agent_names"), meta.get("agent_types")
+            if saved_names is not None and len(saved_names) == count:
+                names = list(saved_names)
+            if agent_types is None and saved_types is not None and len(saved_types) == count:
+                agent_types = list(saved_types)
+            if agent_types is not None and names is None and count is not None:
+                names = [f"agent_{i}" for i in range(count)]
+            layout = make_layout(venv.num_envs, n_agents=count, agent_names=names, agent_types=agent_types)
     if layout.num_envs != venv.num_envs:
         raise ValueError(
             f"The layout describes {layout.num_envs} slots but the VecEnv has {venv.num_envs}; "
@@ -95,6 +117,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
     :param reward_model: an existing :class:`~edrd_sb3.core.reward_model.EDRDRewardModel`
     :param eps: clipping of D away from 0 and 1
     :param seed: seed of a reward model built here
+    :param verbose: 1 to print the resolved layout (agent types and their slots)
     :param reward_model_kwargs: for a reward model built here: ``buffer_size`` and the arguments
         of :class:`~edrd_sb3.core.discriminator.DiscriminatorSet` (``grad_penalty``, ``net_arch``, ...)
     """
@@ -113,12 +136,20 @@ class EDRDRewardWrapper(VecEnvWrapper):
         reward_model: Optional[EDRDRewardModel] = None,
         eps: float = DEFAULT_EPS,
         seed: Optional[int] = None,
+        verbose: int = 0,
         **reward_model_kwargs: Any,
     ):
         super().__init__(venv)
         if mode not in REWARD_MODES:
             raise ValueError(f"Unknown reward mode {mode!r}; choose one of {REWARD_MODES}.")
-        self.layout = resolve_layout(venv, layout, n_agents, agent_types)
+        if isinstance(demonstrations, str):
+            demonstrations = load_demonstrations(demonstrations)
+        self.layout = resolve_layout(venv, layout, n_agents, agent_types, demonstrations)
+        self.verbose = verbose
+        if verbose >= 1:
+            print(self.layout.describe())
+        self._warned: Set[str] = set()
+        self._check_chain()
         self.mode = mode
         self.sign_aware = sign_aware
         self.bonus_coef = float(bonus_coef)
@@ -145,6 +176,55 @@ class EDRDRewardWrapper(VecEnvWrapper):
     def uses_discriminator(self) -> bool:
         return uses_discriminator(self.mode, self.bonus_coef)
 
+    # -- warnings about the VecEnv below -------------------------------------------------------------
+    def _warn_once(self, key: str, message: str) -> None:
+        if key not in self._warned:
+            self._warned.add(key)
+            warnings.warn(message, UserWarning, stacklevel=3)
+
+    def _check_chain(self) -> None:
+        """Warn about a VecNormalize below the wrapper and a VecEnv without a working ``seed``."""
+        if find_wrapper(self.venv, VecNormalize) is not None:
+            self._warn_once(
+                "vecnormalize",
+                "A VecNormalize sits below EDRDRewardWrapper: the discriminator scores normalised observations "
+                "against raw demonstrations. Put it above: VecNormalize(EDRDRewardWrapper(venv, demos)).",
+            )
+        base = self.venv
+        while isinstance(base, VecEnvWrapper):
+            base = base.venv
+        if not isinstance(base, VecEnv) or not callable(getattr(base, "seed", None)):
+            self._warn_once(
+                "seed",
+                f"The VecEnv below EDRDRewardWrapper ({type(base).__name__}) has no working seed(): PPO(seed=...) "
+                f"cannot seed its episodes, so runs are not reproducible. Fix: {REPAIR_HINT}.",
+            )
+
+    def _check_step(self, dones: np.ndarray, infos: List[dict]) -> None:
+        dones = np.asarray(dones)
+        if dones.dtype != np.bool_:
+            self._warn_once(
+                "dones",
+                f"The VecEnv returns dones of dtype {dones.dtype}, not bool (SuperSuit's stable_baselines3 "
+                f"wrapper does this). Fix: {REPAIR_HINT}.",
+            )
+        ended = np.flatnonzero(dones)
+        if len(ended) and any("TimeLimit.truncated" not in infos[slot] for slot in ended):
+            self._warn_once(
+                "truncated",
+                "An episode ended without info['TimeLimit.truncated']: SB3 then treats time-limit cut-offs as "
+                f"terminal and never bootstraps there. Fix: {REPAIR_HINT}.",
+            )
+
+    def seed(self, seed: Optional[int] = None) -> Sequence[Optional[int]]:
+        """Seed the VecEnv below; one without a working ``seed`` gets a warning (once) instead of an error."""
+        try:
+            return self.venv.seed(seed)
+        except AttributeError:
+            if "seed" not in self._warned:
+                raise
+            return [None] * self.num_envs
+
     # -- VecEnv ------------------------------------------------------------------------------------
     def reset(self) -> VecEnvObs:
         obs = self.venv.reset()
@@ -159,6 +239,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
         obs, rewards, dones, infos = self.venv.step_wait()
         if self._last_obs is None:
             raise RuntimeError("Call reset() before step() on EDRDRewardWrapper.")
+        self._check_step(dones, infos)
         team_r = team_rewards(rewards, self.layout, self.team_reduction)
         if not np.isfinite(team_r).all():
             raise ValueError(f"The env returned a NaN/inf team reward ({team_r[~np.isfinite(team_r)][:3]}); fix the env's reward.")

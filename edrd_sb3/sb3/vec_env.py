@@ -14,9 +14,15 @@ from stable_baselines3.common.monitor import ResultsWriter
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvObs, VecEnvStepReturn
 
-from edrd_sb3.core.layout import TeamLayout
-from edrd_sb3.envs.registry import EnvLike, make_parallel_env
-from edrd_sb3.sb3.internals import in_process_parallel_envs, is_subprocess_vec, reset_subprocess_copies, worker_first_slots
+from edrd_sb3.core.layout import TeamLayout, make_layout
+from edrd_sb3.envs.registry import EnvLike, env_agent_types, make_parallel_env
+from edrd_sb3.sb3.internals import (
+    in_process_parallel_envs,
+    is_subprocess_vec,
+    reset_subprocess_copies,
+    supersuit_vector_env,
+    worker_first_slots,
+)
 
 
 def team_rewards(rewards: np.ndarray, layout: TeamLayout, reduce: str = "mean") -> np.ndarray:
@@ -201,7 +207,8 @@ def make_vec_env(
     :param seed: seed of the first reset (copy ``k`` gets ``seed + k``)
     :param env_kwargs: overrides of the registered defaults
     :param num_cpus: run copies in that many subprocesses (0 or 1: in this process)
-    :param agent_types: type of each agent (default: agent name without its index)
+    :param agent_types: type of each agent (default: the registered ``EnvSpec.agent_types``, else the
+        agent name without its index)
     :param monitor: wrap in :class:`TeamVecMonitor` (true team return per team episode)
     :param monitor_file: monitor CSV path (with ``monitor=True``)
     :param team_reduction: how slot rewards combine into the team reward, ``"mean"`` or ``"sum"``
@@ -212,15 +219,62 @@ def make_vec_env(
     if n_envs < 1:
         raise ValueError(f"n_envs must be at least 1, got {n_envs}.")
     par_env = make_parallel_env(env, env_kwargs)
-    layout = TeamLayout(tuple(par_env.possible_agents), n_envs * len(par_env.possible_agents), tuple(agent_types or ()))
+    agents = tuple(par_env.possible_agents)
+    layout = TeamLayout(agents, n_envs * len(agents), env_agent_types(env, agents, agent_types))
     markov_env = ss.pettingzoo_env_to_vec_env_v1(par_env)
     concat = ss.concat_vec_envs_v1(markov_env, n_envs, num_cpus=num_cpus, base_class="gymnasium")
+    return _fixed_vec_env(concat, layout, seed, monitor, monitor_file, team_reduction), layout
+
+
+def _fixed_vec_env(
+    concat: Any, layout: TeamLayout, seed: Optional[int], monitor: bool, monitor_file: Optional[str], team_reduction: str
+) -> VecEnv:
+    """SuperSuit's gymnasium-style vec env -> :class:`PettingZooVecEnv` (-> :class:`TeamVecMonitor`), seeded."""
     venv: VecEnv = PettingZooVecEnv(concat, layout)
     if monitor:
         venv = TeamVecMonitor(venv, layout, filename=monitor_file, team_reduction=team_reduction)
     if seed is not None:
         venv.seed(seed)
-    return venv, layout
+    return venv
+
+
+def repair_vec_env(
+    venv: Any,
+    n_agents: Optional[int] = None,
+    agent_types: Optional[Sequence[str]] = None,
+    seed: Optional[int] = None,
+    monitor: bool = True,
+    monitor_file: Optional[str] = None,
+    team_reduction: str = "mean",
+) -> Tuple[VecEnv, TeamLayout]:
+    """
+    Turn a VecEnv built by hand with SuperSuit, ``ss.concat_vec_envs_v1(ss.pettingzoo_env_to_vec_env_v1(env),
+    n, base_class="stable_baselines3")`` (or ``"gymnasium"``), into what :func:`make_vec_env` returns:
+    bool dones, ``info["TimeLimit.truncated"]`` at time limits (so SB3 bootstraps there), a working
+    ``seed`` (``PPO(seed=...)``), ``get_attr``/``env_method`` and the one-episode-per-team monitor.
+    Call it before any other wrapper (``VecNormalize`` goes above :class:`~edrd_sb3.EDRDRewardWrapper`).
+
+    :param venv: SuperSuit's ``concat_vec_envs_v1`` output
+    :param n_agents: agents per env copy; default: read off the PettingZoo env (in-process copies only)
+    :param agent_types: type of each agent (default: the agent name without its index)
+    :param seed: seed of the first reset (copy ``k`` gets ``seed + k``)
+    :param monitor: wrap in :class:`TeamVecMonitor` (true team return per team episode)
+    :param monitor_file: monitor CSV path (with ``monitor=True``)
+    :param team_reduction: how slot rewards combine into the team reward, ``"mean"`` or ``"sum"``
+    :return: the repaired VecEnv and its :class:`TeamLayout`
+    """
+    concat = supersuit_vector_env(venv)
+    names = None
+    if not is_subprocess_vec(concat):
+        names = list(in_process_parallel_envs(concat)[0].possible_agents)
+    elif n_agents is None:
+        raise ValueError("With subprocess copies (num_cpus > 1) the agents cannot be read off the env: pass n_agents=.")
+    if names is not None and n_agents is not None and n_agents != len(names):
+        raise ValueError(f"n_agents={n_agents}, but the env has {len(names)} agents {names}.")
+    if names is not None and agent_types is not None and len(agent_types) != len(names):
+        raise ValueError(f"Got {len(agent_types)} agent types for the {len(names)} agents {names}.")
+    layout = make_layout(concat.num_envs, n_agents=n_agents, agent_names=names, agent_types=agent_types)
+    return _fixed_vec_env(concat, layout, seed, monitor, monitor_file, team_reduction), layout
 
 
 def find_wrapper(venv: Any, wrapper_class: type) -> Optional[Any]:

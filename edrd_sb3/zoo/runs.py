@@ -1,4 +1,8 @@
-"""Where a training run keeps its files: ``<log_folder>/<algo>/<env>_<run id>/`` (rl-zoo3 layout)."""
+"""Where a training run keeps its files: ``<log_folder>/<algo>/<env>_<run id>/`` (rl-zoo3 layout).
+
+``<env>`` is the registry name, or an import path ``pkg.module:make_env`` made filesystem-safe
+(:func:`~edrd_sb3.envs.registry.env_folder_name`); ``args.yml`` keeps the env as given.
+"""
 
 import glob
 import os
@@ -6,6 +10,7 @@ import re
 from dataclasses import dataclass
 from typing import Any, Dict, List, Optional
 
+from edrd_sb3.envs.registry import env_folder_name
 from edrd_sb3.sb3.team_evaluation import BEST_MODEL_FILE, BEST_VECNORMALIZE_FILE, EVALUATIONS_FILE
 from edrd_sb3.zoo.parsing import parse_key_values, read_yaml_mapping
 
@@ -35,7 +40,7 @@ class RunPaths:
 
     @property
     def final_model(self) -> str:
-        return os.path.join(self.root, f"{self.env}.zip")
+        return os.path.join(self.root, f"{env_folder_name(self.env)}.zip")
 
     @property
     def best_model(self) -> str:
@@ -127,6 +132,7 @@ def run_env_kwargs(paths: RunPaths) -> Dict[str, Any]:
 
 def run_ids(log_folder: str, algo: str, env: str) -> List[int]:
     """Ids of the existing runs of ``algo`` on ``env``, ascending."""
+    env = env_folder_name(env)
     pattern = os.path.join(log_folder, algo, f"{glob.escape(env)}_*")
     ids = []
     for path in glob.glob(pattern):
@@ -139,7 +145,7 @@ def run_ids(log_folder: str, algo: str, env: str) -> List[int]:
 def new_run(log_folder: str, algo: str, env: str) -> RunPaths:
     """Create the next run folder (id = last id + 1, starting at 1)."""
     ids = run_ids(log_folder, algo, env)
-    root = os.path.join(log_folder, algo, f"{env}_{(ids[-1] if ids else 0) + 1}")
+    root = os.path.join(log_folder, algo, f"{env_folder_name(env)}_{(ids[-1] if ids else 0) + 1}")
     os.makedirs(root, exist_ok=False)
     return RunPaths(root, env)
 
@@ -155,4 +161,4 @@ def find_run(log_folder: str, algo: str, env: str, exp_id: Optional[int] = 0) ->
         exp_id = ids[-1]
     if exp_id not in ids:
         raise FileNotFoundError(f"No run {env}_{exp_id} of {algo} under {log_folder!r}; existing ids: {ids}.")
-    return RunPaths(os.path.join(log_folder, algo, f"{env}_{exp_id}"), env)
+    return RunPaths(os.path.join(log_folder, algo, f"{env_folder_name(env)}_{exp_id}"), env)
