@@ -7,17 +7,27 @@ import numpy as np
 
 from edrd_sb3.data.demonstrations import save_demonstrations
 from edrd_sb3.data.recorder import collect_demonstrations
+from edrd_sb3.envs.registry import get_env_spec, import_env_modules
 from edrd_sb3.zoo.parsing import parse_key_values
 
 
 def make_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m edrd_sb3.collect", description=__doc__)
-    parser.add_argument("--env", required=True, help="registry name, e.g. spread, communication, formation-64-0.15")
+    parser.add_argument(
+        "--env", required=True,
+        help="registry name (spread, communication, formation-64-0.15) or your factory, my_pkg.my_module:make_env",
+    )
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY:VALUE", help="env overrides, e.g. N:4")
+    parser.add_argument(
+        "--import", dest="imports", action="append", default=[], metavar="MODULE",
+        help="import this module (which registers envs) before the registry is read; repeatable",
+    )
     parser.add_argument("-n", "--n-demos", type=int, default=1000, help="number of demonstrations (joint steps)")
     parser.add_argument("-o", "--output", required=True, help="output .npz")
     parser.add_argument("--expert", default=None, help="saved SB3 model (.zip) to use instead of the built-in expert")
-    parser.add_argument("--vecnormalize", default=None, help="vecnormalize.pkl of --expert, if it was trained with one")
+    parser.add_argument(
+        "--vecnormalize", default=None, help="vecnormalize.pkl of --expert (default: the one beside the model, if any)"
+    )
     parser.add_argument("--stochastic", action="store_true", help="sample the --expert policy instead of its mode")
     parser.add_argument("--min-return", type=float, default=None, help="drop episodes with a lower team return")
     parser.add_argument("--top-frac", type=float, default=None, help="keep only this fraction of best episodes")
@@ -29,12 +39,14 @@ def make_parser() -> argparse.ArgumentParser:
 def main(argv: Optional[Sequence[str]] = None) -> None:
     args = make_parser().parse_args(argv)
     env_kwargs = parse_key_values(args.env_kwargs)
+    import_env_modules(args.imports)
+    get_env_spec(args.env)  # an unknown name or unusable import path fails here, saying what to pass
     expert = None
     kind = None
     if args.expert is not None:
-        from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
+        from edrd_sb3.zoo.experiment import sb3_expert
 
-        expert = SB3PolicyExpert(args.expert, deterministic=not args.stochastic, vecnormalize=args.vecnormalize)
+        expert = sb3_expert(args.expert, vecnormalize=args.vecnormalize, deterministic=not args.stochastic)
         kind = f"sb3:{args.expert}"
     demos = collect_demonstrations(
         args.env,

@@ -1,9 +1,11 @@
 """Evaluate a trained run on the true team reward (rl-zoo3's ``enjoy``).
 
 ``python -m edrd_sb3.evaluate --algo ppo --env spread -f logs --exp-id 0 -n 10 [--load-best] [--gif out.gif]``
-loads ``logs/<algo>/<env>_<id>/`` (model, ``vecnormalize.pkl``, env kwargs from ``args.yml`` /
-``config.yml``), plays whole team episodes with the shared policy and prints mean +- std of the
-team return, the per-agent return, the episode length and the env's metrics.
+loads ``logs/<algo>/<env>_<id>/`` (model, ``vecnormalize.pkl``; the env, the modules that register
+it and its kwargs from ``args.yml`` / ``config.yml``), plays whole team episodes with the shared
+policy and prints mean +- std of the team return, the per-agent return, the episode length and the
+env's metrics. ``--gif`` records one episode with the step, the team return so far and, for runs
+with a discriminator, each agent's share alpha_i and discriminator score D_i drawn beside the frame.
 """
 
 import argparse
@@ -15,7 +17,11 @@ import numpy as np
 
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.core.atomic import atomic_path
-from edrd_sb3.envs.registry import make_parallel_env
+from edrd_sb3.core.decomposition import reward_shares
+from edrd_sb3.core.layout import TeamLayout
+from edrd_sb3.core.reward_model import EDRDRewardModel
+from edrd_sb3.data.demonstrations import load_demonstrations
+from edrd_sb3.envs.registry import env_agent_types, import_env_modules, make_parallel_env
 from edrd_sb3.sb3.policies import load_model
 from edrd_sb3.sb3.team_evaluation import (
     EP_LENGTH, TEAM_RETURN, TEST_SEED_OFFSET, evaluate_team_policy, nan_mean, nan_std, record_team_episode,
@@ -108,6 +114,111 @@ def save_gif(frames: List[np.ndarray], path: str, fps: float = 10.0) -> str:
     return path
 
 
+SHARE_COLOR = (31, 119, 180)
+SCORE_COLOR = (255, 127, 14)
+MIN_FRAME_HEIGHT = 240  # smaller renders are scaled up (nearest neighbour) so the overlay text is legible
+
+
+def annotate_frames(
+    frames: Sequence[np.ndarray],
+    agent_names: Sequence[str],
+    team_rewards: Sequence[float],
+    shares: Optional[np.ndarray] = None,
+    scores: Optional[np.ndarray] = None,
+) -> List[np.ndarray]:
+    """
+    Draw a panel beside every frame: the step, the team return so far and, when given, each
+    agent's share alpha_i and discriminator score D_i as small bars next to its label. Needs Pillow.
+
+    :param frames: one rendered frame per step (H x W x 3 uint8)
+    :param agent_names: the agents, in ``possible_agents`` order
+    :param team_rewards: the team reward of every step
+    :param shares: alpha of every step and agent, ``[T, n_agents]`` (``None``: no bars)
+    :param scores: D of every step and agent, ``[T, n_agents]``
+    :return: the annotated frames (wider than the originals)
+    """
+    try:
+        from PIL import Image, ImageDraw, ImageFont
+    except ImportError as err:
+        raise ImportError("Writing a GIF needs Pillow: pip install 'edrd_sb3[gif]' (or pip install pillow).") from err
+    returns = np.cumsum(np.asarray(team_rewards, dtype=np.float64))
+    out = []
+    for t, frame in enumerate(frames):
+        image = Image.fromarray(np.asarray(frame, dtype=np.uint8)).convert("RGB")
+        if image.height < MIN_FRAME_HEIGHT:
+            scale = -(-MIN_FRAME_HEIGHT // image.height)
+            image = image.resize((image.width * scale, image.height * scale), Image.NEAREST)
+        size = max(10, image.height // 30)
+        font = ImageFont.load_default(size=size)
+        line = size + 4
+        bar_w = 6 * size
+        label_w = max(int(font.getlength(name)) for name in agent_names) + size
+        panel_w = max(label_w + bar_w + 5 * size, int(font.getlength("team return -0000.00")) + size)
+        rows = 2 + (2 * len(agent_names) if shares is not None else len(agent_names))
+        canvas = Image.new("RGB", (image.width + panel_w, max(image.height, (rows + 2) * line)), "white")
+        canvas.paste(image, (0, 0))
+        draw = ImageDraw.Draw(canvas)
+        x, y = image.width + size // 2, size // 2
+        draw.text((x, y), f"step {t + 1}/{len(frames)}", fill="black", font=font)
+        draw.text((x, y + line), f"team return {returns[t]:.2f}", fill="black", font=font)
+        y += 2 * line + size // 2
+        for i, name in enumerate(agent_names):
+            draw.text((x, y), name, fill="black", font=font)
+            if shares is not None:
+                bars = [("a", shares[t, i], SHARE_COLOR)] + ([("D", scores[t, i], SCORE_COLOR)] if scores is not None else [])
+                for k, (symbol, value, color) in enumerate(bars):
+                    top = y + k * line
+                    left = x + label_w
+                    draw.rectangle([left, top + 2, left + bar_w, top + size], outline=(200, 200, 200))
+                    draw.rectangle([left, top + 2, left + int(round(bar_w * float(np.clip(value, 0, 1)))), top + size], fill=color)
+                    draw.text((left + bar_w + size // 2, top), f"{symbol} {value:.2f}", fill=color, font=font)
+                y += 2 * line
+            else:
+                y += line
+        out.append(np.asarray(canvas))
+    return out
+
+
+def edrd_overlay(
+    paths: RunPaths, model_path: str, env: Any, episode: Dict[str, Any], agent_types: Optional[Sequence[str]] = None
+) -> Optional[Tuple[np.ndarray, np.ndarray]]:
+    """
+    Shares alpha_i and discriminator scores D_i of every step of a recorded episode, from the run's
+    ``discriminator.pt`` (a checkpoint's own when ``model_path`` is one) and ``demos.npz``; ``None`` for
+    runs without a discriminator.
+
+    :param paths: the run folder
+    :param model_path: the model the episode was played with
+    :param env: the (padded) ParallelEnv the episode was played in
+    :param episode: what :func:`record_team_episode` returned
+    :param agent_types: the types the run was trained with (default: the env's registration, else the names)
+    :return: ``(shares, scores)``, each ``[T, n_agents]``
+    """
+    discriminator = paths.discriminator
+    steps = os.path.basename(model_path)
+    if steps.startswith("rl_model_") and steps.endswith("_steps.zip"):
+        own = paths.checkpoint_discriminator(int(steps[len("rl_model_"):-len("_steps.zip")]))
+        discriminator = own if os.path.isfile(own) else discriminator
+    if not (os.path.isfile(discriminator) and os.path.isfile(paths.demonstrations)):
+        return None
+    wrapper_kwargs, model_kwargs, _ = hp.split_edrd(paths.read_config())
+    model_kwargs.pop("buffer_size", None)
+    names = list(env.possible_agents)
+    layout = TeamLayout(tuple(names), len(names), tuple(agent_types or ()))
+    first = names[0]
+    reward_model = EDRDRewardModel.from_demonstrations(
+        load_demonstrations(paths.demonstrations), layout, env.observation_space(first), env.action_space(first),
+        buffer_size=1, **model_kwargs,
+    )
+    reward_model.load(discriminator)
+    scores = np.stack([reward_model.score(obs, actions) for obs, actions in zip(episode["obs"], episode["actions"])])
+    team_r = np.asarray(episode["team_rewards"], dtype=np.float64)
+    shares = np.concatenate(
+        [reward_shares(scores[t : t + 1], team_r[t : t + 1], sign_aware=bool(wrapper_kwargs["sign_aware"])) for t in range(len(scores))]
+    )
+    return shares, scores
+
+
 def make_render_env(env_name: str, env_kwargs: Dict[str, Any]) -> Any:
     """The registered env with ``render_mode="rgb_array"`` (padded like training), for recording."""
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")  # pygame-based renderers need no display
@@ -118,7 +229,15 @@ def make_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m edrd_sb3.evaluate", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--algo", required=True, help="algorithm of the run: ppo, a2c, recurrent_ppo (alias ppo_lstm)")
-    parser.add_argument("--env", required=True, help="registry name of the env, e.g. spread")
+    parser.add_argument(
+        "--env", required=True,
+        help="the env the run was trained on: registry name (spread), import path (my_pkg.my_module:make_env) or the "
+             "env part of the run folder's name",
+    )
+    parser.add_argument(
+        "--import", dest="imports", action="append", default=[], metavar="MODULE",
+        help="import this module (which registers envs) first; the run's own --import modules are imported anyway",
+    )
     parser.add_argument("-f", "--log-folder", default="logs", help="root of the run folders")
     parser.add_argument("--exp-id", type=int, default=0, help="run id (0: the latest)")
     parser.add_argument("--load-best", action="store_true", help="load best_model.zip")
@@ -145,32 +264,43 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
     except hp.HyperparameterError as err:
         raise SystemExit(str(err)) from None
     paths = find_run(args.log_folder, args.algo, args.env, args.exp_id)
+    saved = paths.read_args()
+    # The env as train saw it: the modules that registered it, its name or import path, its kwargs.
+    import_env_modules(list(dict.fromkeys([*(saved.get("imports") or []), *args.imports])))
+    env = str(saved.get("env") or args.env)
     model_path = select_model_path(paths, args.load_best, args.load_checkpoint, args.load_last_checkpoint)
     env_kwargs = {**run_env_kwargs(paths), **parse_key_values(args.env_kwargs)}
     vecnormalize = run_vecnormalize(paths, model_path)
     model = load_model(model_path, args.algo, device=args.device)
     deterministic = not args.stochastic
     if args.seed is None:
-        args.seed = int(paths.read_args().get("seed") or 0) + TEST_SEED_OFFSET
+        args.seed = int(saved.get("seed") or 0) + TEST_SEED_OFFSET
     results = evaluate_team_policy(
-        model, args.env, n_episodes=args.n_episodes, env_kwargs=env_kwargs, seed=args.seed,
+        model, env, n_episodes=args.n_episodes, env_kwargs=env_kwargs, seed=args.seed,
         deterministic=deterministic, vecnormalize=vecnormalize,
     )
     title = (
-        f"{args.algo} on {args.env}: {model_path}"
+        f"{args.algo} on {env}: {model_path}"
         f"{' (+ ' + os.path.basename(vecnormalize) + ')' if vecnormalize else ''}, {args.n_episodes} "
         f"{'deterministic' if deterministic else 'stochastic'} episodes, seeds {args.seed}..{args.seed + args.n_episodes - 1}"
     )
     print(format_table(results, title), file=out)
     if args.gif is not None:
-        env = make_render_env(args.env, env_kwargs)
+        render_env = make_render_env(env, env_kwargs)
         try:
-            episode = record_team_episode(model, env, seed=args.seed, deterministic=deterministic, vecnormalize=vecnormalize)
+            episode = record_team_episode(model, render_env, seed=args.seed, deterministic=deterministic, vecnormalize=vecnormalize)
+            names = list(render_env.possible_agents)
+            overlay = edrd_overlay(paths, model_path, render_env, episode, env_agent_types(env, names, saved.get("agent_types")))
         finally:
-            env.close()
-        fps = float(env.metadata.get("render_fps", 10) or 10)
-        save_gif(episode["frames"], args.gif, fps=fps)
-        print(f"Saved {len(episode['frames'])} frames (team return {episode[TEAM_RETURN]:.2f}) to {args.gif}", file=out)
+            render_env.close()
+        shares, scores = overlay if overlay is not None else (None, None)
+        frames = annotate_frames(episode["frames"], names, episode["team_rewards"], shares, scores)
+        fps = float(render_env.metadata.get("render_fps", 10) or 10)
+        save_gif(frames, args.gif, fps=fps)
+        what = "step, team return" + (", alpha_i and D_i per agent" if overlay is not None else "")
+        print(
+            f"Saved {len(frames)} frames ({what}; team return {episode[TEAM_RETURN]:.2f}) to {args.gif}", file=out
+        )
     return results
 
 

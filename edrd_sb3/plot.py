@@ -5,7 +5,9 @@ reads each run's ``evaluations.npz`` (written by :class:`~edrd_sb3.sb3.team_eval
 the mean team return over the evaluation episodes against model timesteps. Runs of one group
 (same reward mode from ``args.yml``, same algo, ...) are seeds: the line is their mean and the
 band mean +- std. A run without ``evaluations.npz`` falls back to its training ``monitor.csv``
-(rolling mean of the team return per team episode), labelled as such.
+(rolling mean of the team return per team episode), labelled as such. Train's final evaluation
+(``summary.yml``'s ``final_mean_team_return`` +- ``final_std_team_return``, on more held-out
+episodes than the periodic ones) is drawn as its own marker with its error bar.
 """
 
 import argparse
@@ -18,11 +20,12 @@ import numpy as np
 
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.core.atomic import atomic_path
-from edrd_sb3.envs.registry import make_parallel_env
-from edrd_sb3.zoo.runs import RunPaths, find_run, run_env_kwargs, run_ids
+from edrd_sb3.envs.registry import import_env_modules, make_parallel_env
+from edrd_sb3.zoo.runs import RunPaths, find_run, read_run_yaml, run_env_kwargs, run_ids
 
 GROUP_BY = ("reward", "algo", "none")
 MONITOR_SUFFIX = ", training monitor"
+SUMMARY_FILE = "summary.yml"  # train's summary in the run folder (older runs have none)
 
 
 @dataclass
@@ -35,6 +38,27 @@ class Curve:
     team_return: np.ndarray
     source: str  # "evaluations" or "monitor"
     reward: Optional[str]
+    final: Optional[Tuple[float, float, float]] = None  # train's final evaluation: (timesteps, mean, std)
+
+
+def final_evaluation(paths: RunPaths, last_timesteps: float) -> Optional[Tuple[float, float, float]]:
+    """
+    Train's final evaluation of a run, ``(timesteps, mean, std)`` of the team return, from
+    ``summary.yml`` in the run folder; ``None`` when the file or its numbers are missing.
+
+    :param paths: the run folder
+    :param last_timesteps: where to draw it when the summary gives no ``num_timesteps``
+    """
+    summary = read_run_yaml(os.path.join(paths.root, SUMMARY_FILE))
+    mean, std = summary.get("final_mean_team_return"), summary.get("final_std_team_return")
+    if not isinstance(mean, (int, float)):
+        return None
+    steps = summary.get("num_timesteps")
+    return (
+        float(steps) if isinstance(steps, (int, float)) else float(last_timesteps),
+        float(mean),
+        float(std) if isinstance(std, (int, float)) else 0.0,
+    )
 
 
 def run_reward_mode(paths: RunPaths) -> Optional[str]:
@@ -54,7 +78,9 @@ def run_reward_mode(paths: RunPaths) -> Optional[str]:
 def n_agents_of(env: str, paths: RunPaths) -> int:
     """Agents per team of ``env`` (to turn monitor team-steps into model timesteps); 1 if unknown."""
     try:
-        par_env = make_parallel_env(env, run_env_kwargs(paths))
+        saved = paths.read_args()
+        import_env_modules(saved.get("imports") or [])
+        par_env = make_parallel_env(str(saved.get("env") or env), run_env_kwargs(paths))
     except (KeyError, TypeError, ValueError):
         return 1
     n_agents = len(par_env.possible_agents)
@@ -85,13 +111,15 @@ def load_curve(paths: RunPaths, run_id: int, algo: str, env: str, window: int = 
                 raise ValueError(f"{paths.evaluations} lacks 'timesteps'/'results'; was it written by TeamEvalCallback?")
             timesteps = np.asarray(data["timesteps"], dtype=np.float64)
             results = np.asarray(data["results"], dtype=np.float64).reshape(len(timesteps), -1)
-        return Curve(run_id, algo, timesteps, results.mean(axis=1), "evaluations", reward)
+        final = final_evaluation(paths, timesteps[-1] if len(timesteps) else 0.0)
+        return Curve(run_id, algo, timesteps, results.mean(axis=1), "evaluations", reward, final)
     if os.path.isfile(paths.monitor):
         returns, lengths = load_monitor(paths.monitor)
         window = max(1, min(window, len(returns)))
         smooth = np.convolve(returns, np.ones(window) / window, mode="valid")
         steps = np.cumsum(lengths)[window - 1 :] * n_agents_of(env, paths)
-        return Curve(run_id, algo, steps.astype(np.float64), smooth, "monitor", reward)
+        final = final_evaluation(paths, steps[-1] if len(steps) else 0.0)
+        return Curve(run_id, algo, steps.astype(np.float64), smooth, "monitor", reward, final)
     raise FileNotFoundError(
         f"Run {paths.root} has neither evaluations.npz nor monitor.csv: train with --eval-freq > 0."
     )
@@ -142,6 +170,18 @@ def aggregate(curves: Sequence[Curve]) -> Tuple[np.ndarray, np.ndarray, np.ndarr
     return x, ys.mean(axis=0), ys.std(axis=0)
 
 
+def aggregate_final(curves: Sequence[Curve]) -> Optional[Tuple[float, float, float]]:
+    """The final evaluation of a group: one run's mean +- its std over episodes; several runs' mean
+    +- std over seeds (as the band); ``None`` unless every run has one."""
+    finals = [c.final for c in curves]
+    if not finals or any(f is None for f in finals):
+        return None
+    steps, means, stds = (np.array(v, dtype=np.float64) for v in zip(*finals))
+    if len(finals) == 1:
+        return float(steps[0]), float(means[0]), float(stds[0])
+    return float(steps.mean()), float(means.mean()), float(means.std())
+
+
 def plot_curves(
     groups: Dict[str, List[Curve]], output: str, title: str, xlabel: str = "timesteps (agent slot steps)"
 ) -> str:
@@ -160,6 +200,13 @@ def plot_curves(
         (line,) = ax.plot(x, mean, marker="o" if len(x) < 30 else None, markersize=3, label=f"{label} ({seeds})")
         if len(curves) > 1:
             ax.fill_between(x, mean - std, mean + std, color=line.get_color(), alpha=0.2, linewidth=0)
+        final = aggregate_final(curves)
+        if final is not None:
+            spread = "std over episodes" if len(curves) == 1 else "std over seeds"
+            ax.errorbar(
+                [final[0]], [final[1]], yerr=[final[2]], color=line.get_color(), marker="D", markersize=6, capsize=4,
+                linestyle="none", label=f"{label}: final evaluation ({final[1]:.1f} ± {final[2]:.1f}, {spread})",
+            )
     ax.set_title(title)
     ax.set_xlabel(xlabel)
     ax.set_ylabel("true team return (band: ± std over seeds)")
@@ -177,7 +224,15 @@ def make_parser() -> argparse.ArgumentParser:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("-f", "--log-folder", default="logs", help="root of the run folders")
     parser.add_argument("--algo", nargs="+", required=True, help="algorithm folder(s), e.g. ppo (several: compare)")
-    parser.add_argument("--env", required=True, help="registry name of the env, e.g. spread")
+    parser.add_argument(
+        "--env", required=True,
+        help="the env of the runs: registry name (spread), import path (my_pkg.my_module:make_env) or the env part of "
+             "the run folders' names",
+    )
+    parser.add_argument(
+        "--import", dest="imports", action="append", default=[], metavar="MODULE",
+        help="import this module (which registers envs) first; the runs' own --import modules are imported anyway",
+    )
     parser.add_argument("--exp-ids", type=int, nargs="*", default=None, help="run ids (default: every run)")
     parser.add_argument("--group-by", choices=GROUP_BY, default="reward",
                         help="runs with the same reward mode (args.yml 'reward') / algo are seeds of one curve")
@@ -190,6 +245,7 @@ def make_parser() -> argparse.ArgumentParser:
 
 def main(argv: Optional[Sequence[str]] = None) -> str:
     args = make_parser().parse_args(argv)
+    import_env_modules(args.imports)
     try:
         algos = list(dict.fromkeys(hp.canonical_algo(algo) for algo in args.algo))
     except hp.HyperparameterError as err:

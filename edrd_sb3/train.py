@@ -30,10 +30,27 @@ def make_parser() -> argparse.ArgumentParser:
         description="Train parameter-shared agents with expert-guided reward decomposition (EDRD).",
     )
     parser.add_argument("--algo", default=None, help="ppo, recurrent_ppo (alias ppo_lstm) or a2c (default: ppo)")
-    parser.add_argument("--env", default=None, help=f"registered env name ({', '.join(list_envs())})")
+    parser.add_argument(
+        "--env", default=None, help=f"registered env name ({', '.join(list_envs())}) or your factory, my_pkg.my_module:make_env"
+    )
     parser.add_argument("--env-kwargs", nargs="+", action="extend", default=[], metavar="KEY:VALUE", help="env kwargs, e.g. N:4")
+    parser.add_argument(
+        "--import", dest="imports", action="append", default=[], metavar="MODULE",
+        help="import this module (which registers envs) before the registry is read; repeatable",
+    )
+    parser.add_argument(
+        "--agent-types", nargs="+", default=None, metavar="TYPE",
+        help="type of each agent in possible_agents order, e.g. guide walker walker (default: the env's registration, "
+             "else the agent names without their _<index>)",
+    )
     parser.add_argument("--reward", choices=REWARD_MODES, default=None, help="reward mode (default: the zoo's edrd.mode)")
     parser.add_argument("--demos", default=None, help="demonstrations .npz (default: collect with the env's expert)")
+    parser.add_argument(
+        "--expert", default=None, metavar="MODEL.zip",
+        help="collect the demonstrations with this saved SB3 model (its vecnormalize.pkl is used when beside it)",
+    )
+    parser.add_argument("--min-return", type=float, default=None, help="collected demos: drop episodes with a lower team return")
+    parser.add_argument("--top-frac", type=float, default=None, help="collected demos: keep only this fraction of best episodes")
     parser.add_argument("-n", "--n-timesteps", type=int, default=None, help="total model timesteps (agent-slot steps)")
     parser.add_argument("-f", "--log-folder", default="logs", help="root of the run folders")
     parser.add_argument("--seed", type=int, default=0, help="seed of envs, model, demos and discriminator")

@@ -85,23 +85,31 @@ def test_vecnormalize_statistics_are_used_frozen():
 def test_eval_callback_writes_evaluations_and_best_model(tmp_path, capsys):
     model, venv = tiny_ppo(InfoMetricsEnv)
     model.set_env(VecNormalize(venv))
-    # one rollout = 8 steps * 6 slots = 48 timesteps; eval every 24 timesteps -> 4 evaluations in 96
+    # one rollout = 8 steps * 6 slots = 48 timesteps; eval at 0 (before training), then every 24 -> 5 in 96
     callback = TeamEvalCallback(
         InfoMetricsEnv, n_eval_episodes=3, eval_freq=24, log_path=str(tmp_path), best_model_save_path=str(tmp_path)
     )
     model.learn(96, callback=callback)
     with np.load(tmp_path / "evaluations.npz") as data:
-        assert data["timesteps"].tolist() == [24, 48, 72, 96]
-        assert data["results"].shape == (4, 3)
-        assert data["ep_lengths"].shape == (4, 3)
-        assert data["metric_makespan"].shape == (4, 3)
-        np.testing.assert_allclose(data["results"], np.tile([-10.0, -5.0, 0.0], (4, 1)))
+        assert data["timesteps"].tolist() == [0, 24, 48, 72, 96]
+        assert data["results"].shape == (5, 3)
+        assert data["ep_lengths"].shape == (5, 3)
+        assert data["metric_makespan"].shape == (5, 3)
+        np.testing.assert_allclose(data["results"], np.tile([-10.0, -5.0, 0.0], (5, 1)))
     assert (tmp_path / "best_model.zip").is_file()
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".tmp-")]
     assert model.get_vec_normalize_env().training
     assert callback.best_mean_reward == pytest.approx(-5.0)
-    assert "Eval num_timesteps=24" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "Eval num_timesteps=0," in out and "Eval num_timesteps=24" in out
     PPO.load(tmp_path / "best_model.zip")
+
+
+def test_eval_callback_can_skip_the_evaluation_at_step_0(tmp_path):
+    model, _ = tiny_ppo(TeamTestEnv)
+    callback = TeamEvalCallback(TeamTestEnv, n_eval_episodes=1, eval_freq=24, eval_at_start=False, verbose=0)
+    model.learn(48, callback=callback)
+    assert callback.evaluations_timesteps == [24, 48]
 
 
 def test_eval_callback_on_a_continued_model_waits_for_the_next_multiple():

@@ -55,7 +55,7 @@ def test_smoke_run_writes_every_file(tmp_path, tiny_demos):
     config = yaml.safe_load(open(paths.config))
     assert config["n_envs"] == 2 and config["edrd"]["n_updates"] == 2 and config["n_demos"] == 1000
     assert "edrd_sb3.train" in open(paths.command).read()
-    assert len(np.load(paths.evaluations)["timesteps"]) == 2
+    assert np.load(paths.evaluations)["timesteps"].tolist() == [0, 2 * ROLLOUT, 4 * ROLLOUT]  # step 0: before training
     assert not [f for f in os.listdir(paths.root) if f.startswith(".tmp-")]  # atomic writes left nothing behind
     # evaluate's default episodes are the final evaluation's (never the demonstrations' episodes 0, 1, ...)
     from edrd_sb3 import evaluate
@@ -115,7 +115,7 @@ def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(t
         first = run(tmp_path, tiny_demos, *evals)
     second = train.main(["-i", first["run_folder"], "-f", str(tmp_path), "--verbose", "0", "--final-eval-episodes", "0", *evals])
     timesteps = np.load(RunPaths(second["run_folder"], "spread").evaluations)["timesteps"]
-    assert timesteps.tolist() == [ROLLOUT, 2 * ROLLOUT, 3 * ROLLOUT, 4 * ROLLOUT]
+    assert timesteps.tolist() == [0, ROLLOUT, 2 * ROLLOUT, 3 * ROLLOUT, 4 * ROLLOUT]  # step 0 once, not again at -i
     from edrd_sb3 import plot
     from edrd_sb3.zoo.runs import find_run
 

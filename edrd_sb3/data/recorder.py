@@ -7,7 +7,7 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from edrd_sb3.data.demonstrations import Demonstrations, describe_space
-from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
+from edrd_sb3.envs.registry import EnvLike, env_agent_types, env_spec_or_none, make_parallel_env
 from edrd_sb3.experts.base import Expert
 from edrd_sb3.core.layout import default_agent_type
 
@@ -113,7 +113,9 @@ def collect_demonstrations(
         "env_id": env if isinstance(env, str) else type(par_env.unwrapped).__name__,
         "env_kwargs": {**(spec.default_kwargs if spec else {}), **(env_kwargs or {})},
         "agent_names": list(par_env.possible_agents),
-        "agent_types": [default_agent_type(a) for a in par_env.possible_agents],
+        "agent_types": list(
+            env_agent_types(env, par_env.possible_agents) or [default_agent_type(a) for a in par_env.possible_agents]
+        ),
         "observation_space": describe_space(par_env.observation_space(first)),
         "action_space": describe_space(par_env.action_space(first)),
         "expert": expert_kind or type(expert).__name__,

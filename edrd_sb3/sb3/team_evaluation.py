@@ -47,10 +47,11 @@ IGNORED_INFO_KEYS = ("TimeLimit.truncated", "terminal_observation", "episode", "
 class EpisodeRecorder(BaseParallelWrapper):
     """
     Keeps what :func:`~edrd_sb3.data.recorder.run_episode` does not return: the infos of the last step
-    and, with ``record_frames=True``, one ``env.render()`` frame after the reset and every step.
+    and, with ``record_frames=True``, the rewards of every step and one ``env.render()`` frame after
+    every step (so an episode of T steps has T frames).
 
     :param env: the PettingZoo ParallelEnv to record (built with ``render_mode="rgb_array"`` for frames)
-    :param record_frames: call ``render()`` after every reset and step and keep the frames
+    :param record_frames: call ``render()`` after every step and keep the frames and the step rewards
     """
 
     def __init__(self, env: ParallelEnv, record_frames: bool = False) -> None:
@@ -58,17 +59,20 @@ class EpisodeRecorder(BaseParallelWrapper):
         self.record_frames = record_frames
         self.last_infos: Dict[str, Dict[str, Any]] = {}
         self.frames: List[np.ndarray] = []
+        self.step_rewards: List[Dict[str, float]] = []
 
     def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
         observations, infos = self.env.reset(seed=seed, options=options)
         self.last_infos = infos
         self.frames = []
-        self._record()
+        self.step_rewards = []
         return observations, infos
 
     def step(self, actions: Dict[str, Any]):
         observations, rewards, terminations, truncations, infos = self.env.step(actions)
         self.last_infos = infos
+        if self.record_frames:
+            self.step_rewards.append({agent: float(r) for agent, r in rewards.items()})
         self._record()
         return observations, rewards, terminations, truncations, infos
 
@@ -163,21 +167,32 @@ def record_team_episode(
     vecnormalize: Optional[Union[VecNormalize, str]] = None,
 ) -> Dict[str, Any]:
     """
-    Play one episode and keep a rendered frame after the reset and after every step.
+    Play one episode and keep a rendered frame after every step, with what led to it.
 
     :param model: the parameter-shared SB3 model
     :param env: a PettingZoo ParallelEnv built with ``render_mode="rgb_array"`` (padded if needed)
     :param seed: seed of the reset
     :param deterministic: take the policy's most likely action instead of sampling
     :param vecnormalize: observation statistics the model was trained with (object or path)
-    :return: ``{"frames": [H x W x 3 uint8 arrays], "team_return": float, "ep_length": int}``
+    :return: ``"frames"`` (one H x W x 3 uint8 array per step), ``"team_return"``, ``"ep_length"``,
+        the raw (padded) ``"obs"`` and ``"actions"`` of every step ``[T, n_agents, ...]`` (the pairs
+        a discriminator scores) and ``"team_rewards"`` ``[T]`` (mean of the agents' rewards)
     """
     if isinstance(vecnormalize, VecNormalize):
         vecnormalize = frozen_vecnormalize(vecnormalize)
     expert = SB3PolicyExpert(model, deterministic=deterministic, vecnormalize=vecnormalize, env=env)
     recorder = EpisodeRecorder(env, record_frames=True)
     episode = run_episode(recorder, expert, seed)
-    return {"frames": list(recorder.frames), TEAM_RETURN: episode["return"], EP_LENGTH: len(episode["obs"])}
+    agents = list(env.possible_agents)
+    team_rewards = [float(np.mean([r[a] for a in agents if a in r])) for r in recorder.step_rewards]
+    return {
+        "frames": list(recorder.frames),
+        TEAM_RETURN: episode["return"],
+        EP_LENGTH: len(episode["obs"]),
+        "obs": episode["obs"],
+        "actions": episode["actions"],
+        "team_rewards": np.asarray(team_rewards, dtype=np.float64),
+    }
 
 
 def _play(
@@ -230,6 +245,8 @@ class TeamEvalCallback(BaseCallback):
     :param best_model_save_path: run folder where ``best_model.zip`` is written (``None``: not saved)
     :param deterministic: evaluate the policy's most likely actions
     :param seed: evaluation episode ``k`` is reset with ``seed + k`` (the same episodes every time)
+    :param eval_at_start: also evaluate before the first step when the model starts at 0 timesteps,
+        so learning curves start at step 0 (a continued model is not evaluated again)
     :param verbose: 1 to print a line per evaluation
     """
 
@@ -243,6 +260,7 @@ class TeamEvalCallback(BaseCallback):
         best_model_save_path: Optional[str] = None,
         deterministic: bool = True,
         seed: int = 0,
+        eval_at_start: bool = True,
         verbose: int = 1,
     ):
         super().__init__(verbose)
@@ -254,6 +272,7 @@ class TeamEvalCallback(BaseCallback):
         self.eval_freq = int(eval_freq)
         self.deterministic = deterministic
         self.seed = seed
+        self.eval_at_start = eval_at_start
         self.evaluations_path = None if log_path is None else os.path.join(log_path, EVALUATIONS_FILE)
         self.best_model_path = None if best_model_save_path is None else os.path.join(best_model_save_path, BEST_MODEL_FILE)
         self.best_vecnormalize_path = (
@@ -285,6 +304,11 @@ class TeamEvalCallback(BaseCallback):
         return SB3PolicyExpert(
             self.model, deterministic=self.deterministic, vecnormalize=vecnormalize, env=self._recorder
         )
+
+    def _on_training_start(self) -> None:
+        if self.eval_at_start and self.eval_freq > 0 and self.model.num_timesteps == 0:
+            self.num_timesteps = 0
+            self.evaluate()
 
     def _on_step(self) -> bool:
         if self.eval_freq > 0 and self.num_timesteps // self.eval_freq > self.last_eval_timesteps // self.eval_freq:

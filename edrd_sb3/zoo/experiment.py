@@ -24,12 +24,13 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 from edrd_sb3.core.atomic import atomic_write_text
 from edrd_sb3.core.reward_model import EDRDRewardModel
-from edrd_sb3.data.demonstrations import Demonstrations, load_demonstrations, save_demonstrations
+from edrd_sb3.data.demonstrations import DemonstrationError, Demonstrations, load_demonstrations, save_demonstrations
 from edrd_sb3.data.recorder import collect_demonstrations
-from edrd_sb3.envs.registry import get_env_spec, list_envs
+from edrd_sb3.envs.registry import env_folder_name, get_env_spec, import_env_modules, list_envs
 from edrd_sb3.sb3.behavior_cloning import BCResult, CriticWarmupCallback, behavior_clone
 from edrd_sb3.sb3.callbacks import EDRDCallback
 from edrd_sb3.sb3.internals import check_dependency_internals
+from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper, build_reward_model, uses_discriminator
 from edrd_sb3.sb3.team_evaluation import EVAL_SEED_OFFSET, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy
 from edrd_sb3.sb3.vec_env import TeamVecMonitor, find_wrapper, make_vec_env
@@ -46,9 +47,30 @@ from edrd_sb3.zoo.snapshots import (
 )
 
 
+def sb3_expert(model_path: str, vecnormalize: Optional[str] = None, deterministic: bool = True) -> SB3PolicyExpert:
+    """
+    A saved SB3 model as the demonstrator of a whole team (``--expert model.zip``).
+
+    :param model_path: the model zip
+    :param vecnormalize: its ``vecnormalize.pkl``; default: the one saved beside it, when present
+        (a checkpoint's or the best model's own first, see :meth:`RunPaths.vecnormalize_of`)
+    :param deterministic: take the policy's most likely action instead of sampling
+    """
+    if not os.path.isfile(model_path):
+        raise FileNotFoundError(f"No model at --expert {model_path!r}: give the path of a saved SB3 model .zip.")
+    if vecnormalize is None:
+        vecnormalize = RunPaths(os.path.dirname(os.path.abspath(model_path)), "").vecnormalize_of(model_path)
+        if vecnormalize is not None:
+            print(f"Expert {model_path} observes through {vecnormalize} (found beside it).")
+    return SB3PolicyExpert(model_path, deterministic=deterministic, vecnormalize=vecnormalize)
+
+
 def resolve_hyperparams(args: argparse.Namespace, resume: Optional[ResumePoint]) -> Dict[str, Any]:
-    """Fill ``args.algo``/``args.env`` (from the run being continued, if any) and return the hyperparameters."""
+    """Fill ``args.algo``/``args.env`` (from the run being continued, if any), import ``args.imports``
+    (the continued run's too) and return the hyperparameters."""
     base = None
+    args.imports = list(getattr(args, "imports", None) or [])
+    args.agent_types = getattr(args, "agent_types", None)
     if resume is not None:
         saved = resume.run.read_args()
         for name in ("algo", "env"):
@@ -61,13 +83,20 @@ def resolve_hyperparams(args: argparse.Namespace, resume: Optional[ResumePoint])
             setattr(args, name, given if given is not None else stored)
         if not args.env_kwargs and saved.get("env_kwargs_items"):
             args.env_kwargs = list(saved["env_kwargs_items"])
+        # The modules that registered the env and the agent types: as the continued run had them.
+        args.imports = list(dict.fromkeys([*(saved.get("imports") or []), *args.imports]))
+        if args.agent_types is None and saved.get("agent_types"):
+            args.agent_types = list(saved["agent_types"])
         base = resume.run.read_config() or None
+    import_env_modules(args.imports)
     if args.algo is None:
         args.algo = "ppo"
     if args.env is None:
-        raise hp.HyperparameterError(f"Pass --env (one of {', '.join(list_envs())}) or -i <run folder>.")
+        raise hp.HyperparameterError(
+            f"Pass --env (one of {', '.join(list_envs())}, or your own my_pkg.my_module:make_env) or -i <run folder>."
+        )
     args.algo = hp.canonical_algo(args.algo)
-    get_env_spec(args.env)  # an unknown name fails here, with the known names
+    get_env_spec(args.env)  # an unknown name or unusable import path fails here, saying what to pass
     overrides = hp.parse_overrides(args.hyperparams)
     if args.env_kwargs:
         overrides = hp.merge(overrides, {"env_kwargs": hp.parse_overrides(args.env_kwargs)})
@@ -124,6 +153,9 @@ class ExperimentManager:
         edrd = self.hyperparams["edrd"]
         needs_demos = uses_discriminator(edrd["mode"], edrd["bonus_coef"]) or self.hyperparams["bc_epochs"] > 0
         self.demonstrations = self._get_demonstrations() if needs_demos or args.demos else None
+        unused = [f"--{name.replace('_', '-')}" for name in ("expert", "min_return", "top_frac") if getattr(args, name, None) is not None]
+        if unused and self.demonstrations is None:
+            print(f"Note: --reward {edrd['mode']} without --bc-epochs uses no demonstrations; {', '.join(unused)} ignored.")
         self.venv = self._make_training_env()
         self.model = self._make_model()
         if self.resume is not None and self.reward_model is not None:
@@ -154,17 +186,43 @@ class ExperimentManager:
                 print(f"Note: {self.resume.note}")
 
     def _get_demonstrations(self) -> Demonstrations:
-        """``--demos``, else the continued run's, else freshly collected with the env's expert."""
+        """``--demos``, else the continued run's, else collected (``n_demos`` steps, ``--min-return`` /
+        ``--top-frac`` filters) with ``--expert model.zip`` or the env's registered expert."""
         args, resume = self.args, self.resume
+        expert_path = getattr(args, "expert", None)
+        min_return, top_frac = getattr(args, "min_return", None), getattr(args, "top_frac", None)
         if args.demos is not None:
+            if expert_path is not None or min_return is not None or top_frac is not None:
+                raise DemonstrationError(
+                    "--demos is used as it is: drop --expert/--min-return/--top-frac, or leave --demos out to collect "
+                    "with them (or filter with python -m edrd_sb3.collect ... --min-return/--top-frac)."
+                )
             self.demo_source = args.demos
             return load_demonstrations(args.demos, env=None)
         if resume is not None and os.path.isfile(resume.run.demonstrations):
             self.demo_source = resume.run.demonstrations
             return load_demonstrations(resume.run.demonstrations)
         n_demos = int(self.hyperparams["n_demos"])
-        self.demo_source = f"{n_demos} steps collected with the built-in expert"
-        return collect_demonstrations(args.env, n_demos, env_kwargs=self.env_kwargs, seed=args.seed, progress=args.progress)
+        expert, kind = None, None
+        if expert_path is not None:
+            expert, kind = sb3_expert(expert_path), f"sb3:{expert_path}"
+        elif get_env_spec(args.env).expert is None:
+            edrd = self.hyperparams["edrd"]
+            why = f"--reward {edrd['mode']}" if uses_discriminator(edrd["mode"], edrd["bonus_coef"]) else "--bc-epochs"
+            raise DemonstrationError(
+                f"{why} needs expert demonstrations and the env {args.env!r} has no built-in expert. Pass --demos "
+                f"demos.npz (python -m edrd_sb3.collect --env {args.env} --expert model.zip -o demos.npz) or --expert "
+                "model.zip (a trained SB3 model), register the env with EnvSpec(expert=...), or train without "
+                "demonstrations: --reward team or --reward uniform (and no --bc-epochs)."
+            )
+        filters = "".join(
+            f", {name} {value}" for name, value in (("--min-return", min_return), ("--top-frac", top_frac)) if value is not None
+        )
+        self.demo_source = f"{n_demos} steps collected with {'--expert ' + expert_path if expert_path else 'the built-in expert'}{filters}"
+        return collect_demonstrations(
+            args.env, n_demos, expert=expert, env_kwargs=self.env_kwargs, seed=args.seed, min_return=min_return,
+            top_frac=top_frac, progress=args.progress, expert_kind=kind,
+        )
 
     def _make_training_env(self) -> VecEnv:
         """make_vec_env -> EDRDRewardWrapper -> VecNormalize (restored when continuing a run)."""
@@ -176,11 +234,14 @@ class ExperimentManager:
             seed=args.seed,
             env_kwargs=self.env_kwargs,
             num_cpus=args.num_cpus,
+            agent_types=args.agent_types,
             team_reduction=wrapper_kwargs["team_reduction"],
         )
         if uses_discriminator(wrapper_kwargs["mode"], wrapper_kwargs["bonus_coef"]):
             self.reward_model = build_reward_model(venv, self.demonstrations, layout, seed=args.seed, device="cpu", **model_kwargs)
-        self.wrapper = EDRDRewardWrapper(venv, layout=layout, reward_model=self.reward_model, **wrapper_kwargs)
+        self.wrapper = EDRDRewardWrapper(
+            venv, layout=layout, reward_model=self.reward_model, verbose=args.verbose, **wrapper_kwargs
+        )
         norm_kwargs = hp.normalize_kwargs(hyperparams)
         if norm_kwargs is None:
             return self.wrapper
@@ -273,7 +334,7 @@ class ExperimentManager:
                         callback=callbacks,
                         reset_num_timesteps=self.resume is None,
                         progress_bar=args.progress,
-                        tb_log_name=f"{args.env}_{os.path.basename(paths.root).rpartition('_')[2]}",
+                        tb_log_name=f"{env_folder_name(args.env)}_{os.path.basename(paths.root).rpartition('_')[2]}",
                     )
                 else:
                     print(f"The model already has {done_before} >= n_timesteps={self.n_timesteps} timesteps; nothing to train.")
