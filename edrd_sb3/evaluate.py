@@ -153,7 +153,8 @@ def annotate_frames(
         line = size + 4
         bar_w = 6 * size
         label_w = max(int(font.getlength(name)) for name in agent_names) + size
-        panel_w = max(label_w + bar_w + 5 * size, int(font.getlength("team return -0000.00")) + size)
+        bars_w = label_w + bar_w + int(font.getlength("share 0.00")) + size
+        panel_w = max(bars_w, int(font.getlength("team return -0000.00")) + size)
         rows = 2 + (2 * len(agent_names) if shares is not None else len(agent_names))
         canvas = Image.new("RGB", (image.width + panel_w, max(image.height, (rows + 2) * line)), "white")
         canvas.paste(image, (0, 0))
@@ -165,7 +166,7 @@ def annotate_frames(
         for i, name in enumerate(agent_names):
             draw.text((x, y), name, fill="black", font=font)
             if shares is not None:
-                bars = [("a", shares[t, i], SHARE_COLOR)] + ([("D", scores[t, i], SCORE_COLOR)] if scores is not None else [])
+                bars = [("share", shares[t, i], SHARE_COLOR)] + ([("D", scores[t, i], SCORE_COLOR)] if scores is not None else [])
                 for k, (symbol, value, color) in enumerate(bars):
                     top = y + k * line
                     left = x + label_w

@@ -180,7 +180,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
     def _warn_once(self, key: str, message: str) -> None:
         if key not in self._warned:
             self._warned.add(key)
-            warnings.warn(message, UserWarning, stacklevel=3)
+            warnings.warn(message, UserWarning, stacklevel=4)  # the caller of the wrapper or of step()
 
     def _check_chain(self) -> None:
         """Warn about a VecNormalize below the wrapper and a VecEnv without a working ``seed``."""
