@@ -124,3 +124,16 @@ def test_eval_callback_rejects_a_mismatched_env():
     model, _ = tiny_ppo(TeamTestEnv)
     with pytest.raises(ValueError, match="observation space"):
         model.learn(48, callback=TeamEvalCallback("spread", eval_freq=24))
+
+
+def test_a_continued_run_keeps_the_carried_curve_even_without_evaluating_again(tmp_path):
+    model, _ = tiny_ppo(TeamTestEnv)
+    first = TeamEvalCallback(TeamTestEnv, n_eval_episodes=1, eval_freq=24, log_path=str(tmp_path / "a"), verbose=0)
+    (tmp_path / "a").mkdir()
+    model.learn(48, callback=first)
+    second = TeamEvalCallback(TeamTestEnv, n_eval_episodes=1, eval_freq=10_000, log_path=str(tmp_path / "b"), verbose=0)
+    (tmp_path / "b").mkdir()
+    assert second.carry_history(str(tmp_path / "a" / "evaluations.npz"), model.num_timesteps) == 3
+    model.learn(48, callback=second, reset_num_timesteps=False)  # no evaluation is due: the carried curve is written
+    with np.load(tmp_path / "b" / "evaluations.npz") as data:
+        assert data["timesteps"].tolist() == [0, 24, 48]

@@ -113,10 +113,12 @@ def test_the_layout_is_printed_at_verbose_1(tmp_path, capsys):
     assert "type 'walker': walker_0 (agent 1), walker_1 (agent 2); slots 1, 2, 4, 5" in out
 
 
-def test_train_with_an_sb3_expert_and_filters(tmp_path):
+def test_train_with_an_sb3_expert_and_filters(tmp_path, capsys):
     first = train.main(["--algo", "ppo", "--env", REF, "--reward", "team", "-n", "192", "-f", str(tmp_path), *QUIET, *TINY])
     second = train.main(["--algo", "ppo", "--env", REF, "--expert", first["model"], "--top-frac", "0.5", "-n", "192",
                          "-f", str(tmp_path), *QUIET, *TINY])
+    beside = os.path.join(first["run_folder"], "vecnormalize.pkl")
+    assert f"observes through {beside} (found beside it)" in capsys.readouterr().out
     demos = load_demonstrations(os.path.join(second["run_folder"], "demos.npz"))
     assert demos.meta["expert"].startswith("sb3:") and demos.meta["filter"]["top_frac"] == 0.5
     assert demos.meta["n_episodes_run"] >= 2 * len(demos.meta["episode_returns"]) - 1  # half the episodes dropped

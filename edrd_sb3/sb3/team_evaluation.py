@@ -309,6 +309,8 @@ class TeamEvalCallback(BaseCallback):
         if self.eval_at_start and self.eval_freq > 0 and self.model.num_timesteps == 0:
             self.num_timesteps = 0
             self.evaluate()
+        elif self.evaluations_timesteps:
+            self._write()  # the carried history (see carry_history), even if this run never evaluates
 
     def _on_step(self) -> bool:
         if self.eval_freq > 0 and self.num_timesteps // self.eval_freq > self.last_eval_timesteps // self.eval_freq:
@@ -361,7 +363,10 @@ class TeamEvalCallback(BaseCallback):
         for name in set(self.evaluations_metrics) | set(metrics):
             history = self.evaluations_metrics.setdefault(name, [nan_row] * n_before)
             history.append(metrics.get(name, nan_row))
-        if self.evaluations_path is None:
+        self._write()
+
+    def _write(self) -> None:
+        if self.evaluations_path is None or not self.evaluations_timesteps:
             return
         arrays = {
             "timesteps": np.asarray(self.evaluations_timesteps, dtype=np.int64),

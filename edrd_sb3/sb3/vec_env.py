@@ -3,7 +3,9 @@
 SuperSuit's own ``base_class="stable_baselines3"`` wrapper returns uint8 dones, drops truncations
 (so PPO never bootstraps at the time limit), has no working ``seed`` and refuses ``get_attr``.
 :class:`PettingZooVecEnv` replaces it on top of SuperSuit's vectorised env, and
-:class:`TeamVecMonitor` records one episode per team (not one per agent slot).
+:class:`TeamVecMonitor` records one episode per team (not one per agent slot). :func:`make_vec_env`
+builds the whole chain; :func:`repair_vec_env` applies the same fix-ups to a VecEnv a user built
+with SuperSuit's ``concat_vec_envs_v1`` directly.
 """
 
 import time
