@@ -156,7 +156,7 @@ def test_ray_grid_returns_results_as_data(tmp_path, tiny_demos, monkeypatch):
     # no shared storage: only the returned data was written here, not the worker's run folder
     assert sorted(os.listdir(run)) == ["evaluations.npz", "summary.yml"]
     assert yaml.safe_load((run / "summary.yml").read_text())["num_timesteps"] == 384
-    assert len(np.load(run / "evaluations.npz")["timesteps"]) == 2
+    assert list(np.load(run / "evaluations.npz")["timesteps"]) == [0, 192, 384]  # step 0, then every eval-freq
     rows = report.find_runs(str(bench))
     assert [(r.row["reward"], r.row["timesteps"]) for r in rows] == [("edrd", 384), ("team", 384)]
 
@@ -169,7 +169,7 @@ def test_optuna_study_continued_by_a_second_process(tmp_path, tiny_demos):
     optuna = pytest.importorskip("optuna", reason="HPO needs the `hpo` extra: pip install -e '.[hpo]'")
     storage = str(tmp_path / "study.log")
     common = OPTIMIZE + ["--demos", tiny_demos, "-f", str(tmp_path), "--storage", storage, "--study-name", "s"]
-    first = train.main(common + ["--n-trials", "3"])
+    first = train.main(common + ["--n-trials", "3", "--pruner", "none"])  # pruning: the next test
     assert first["n_trials"] == 3
     proc = subprocess.run([sys.executable, "-m", "edrd_sb3.train", *common, "--n-trials", "2", "--pruner", "none"],
                           env=ENV, capture_output=True, text=True)

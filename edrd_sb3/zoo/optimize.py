@@ -34,6 +34,7 @@ class TrialEvalCallback(TeamEvalCallback):
     """
 
     def __init__(self, *args: Any, trial: Any, **kwargs: Any):
+        kwargs.setdefault("eval_at_start", False)  # an untrained model tells the pruner nothing
         super().__init__(*args, **kwargs)
         self.trial = trial
         self.eval_idx = 0
