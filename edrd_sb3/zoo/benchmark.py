@@ -122,14 +122,16 @@ class Grid:
             raise GridError(f"Variant names must be unique, got {names}.")
 
     def cells(self) -> List[Cell]:
+        """Every cell, seed by seed: a grid stopped part-way holds whole seeds of every configuration."""
         cells = []
-        for env in self.envs:
-            for algo in self.algos:
-                for reward in self.rewards:
-                    for variant in self.variants:
-                        if variant.rewards is not None and reward not in variant.rewards:
-                            continue
-                        cells.extend(Cell(env, hp.canonical_algo(algo), reward, variant, int(s)) for s in self.seeds)
+        for seed in self.seeds:
+            for env in self.envs:
+                for algo in self.algos:
+                    for reward in self.rewards:
+                        for variant in self.variants:
+                            if variant.rewards is not None and reward not in variant.rewards:
+                                continue
+                            cells.append(Cell(env, hp.canonical_algo(algo), reward, variant, int(seed)))
         return cells
 
     def to_dict(self) -> Dict[str, Any]:
