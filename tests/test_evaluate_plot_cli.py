@@ -127,3 +127,52 @@ def test_run_yaml_reader(tmp_path):
     (tmp_path / "config.yml").write_text("- a list\n")
     with pytest.raises(ValueError, match="must hold a mapping"):
         read_run_yaml(paths.config)
+
+
+def _copy_run(log_folder, tmp_path):
+    import shutil
+
+    logs = tmp_path / "logs"
+    shutil.copytree(log_folder, logs)
+    return logs, RunPaths(str(logs / "ppo" / "spread_1"), "spread")
+
+
+def test_evaluate_refuses_raw_observations_for_a_normalised_run(log_folder, tmp_path):
+    logs, paths = _copy_run(log_folder, tmp_path)
+    with open(paths.config, "w") as f:
+        yaml.safe_dump({"env_kwargs": ENV_KWARGS, "normalize": {"norm_obs": True}, "edrd": {"mode": "edrd"}}, f)
+    os.remove(paths.vecnormalize)
+    argv = ["--algo", "ppo", "--env", "spread", "-f", str(logs), "-n", "1"]
+    with pytest.raises(FileNotFoundError, match="trained on normalised observations.*--no-norm"):
+        evaluate.main(argv, out=io.StringIO())
+    out = io.StringIO()
+    evaluate.main(argv + ["--no-norm"], out=out)  # insisting works, and says nothing is normalised
+    assert "vecnormalize.pkl" not in out.getvalue()
+
+
+def test_collect_with_an_expert_model_refuses_without_its_statistics(log_folder, tmp_path):
+    from edrd_sb3 import collect
+
+    logs, paths = _copy_run(log_folder, tmp_path)
+    with open(paths.config, "w") as f:
+        yaml.safe_dump({"normalize": True}, f)
+    os.remove(paths.vecnormalize)
+    argv = ["--env", "spread", "--env-kwargs", "max_cycles:5", "-n", "5", "--expert", paths.final_model,
+            "-o", str(tmp_path / "d.npz"), "--no-progress"]
+    with pytest.raises(FileNotFoundError, match="--no-norm"):
+        collect.main(argv)
+    collect.main(argv + ["--no-norm"])
+    assert os.path.isfile(tmp_path / "d.npz")
+
+
+def test_plot_and_evaluate_skip_runs_that_never_finished(log_folder, tmp_path, capsys):
+    logs, paths = _copy_run(log_folder, tmp_path)
+    stopped = new_run(str(logs), "ppo", "spread")  # spread_2: folder and monitor header, no episode, no model
+    with open(stopped.monitor, "w") as f:
+        f.write('#{"t_start": 0, "env_id": "team"}\nr,l,t\n')
+    out = io.StringIO()
+    results = evaluate.main(["--algo", "ppo", "--env", "spread", "-f", str(logs), "-n", "1"], out=out)
+    assert "Skipping" in out.getvalue() and "spread_2" in out.getvalue() and results["team_return"].shape == (1,)
+    plot.main(["-f", str(logs), "--algo", "ppo", "--env", "spread", "-o", str(tmp_path / "c.png")])
+    printed = capsys.readouterr().out
+    assert "Skipping" in printed and "spread_2" in printed and os.path.isfile(tmp_path / "c.png")
