@@ -19,7 +19,7 @@ import sys
 import tempfile
 import time
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
-from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 import yaml
@@ -347,6 +347,18 @@ def _progress(total: int, initial: int, enabled: bool) -> Any:
     return tqdm(total=total, initial=initial, unit="cell", desc="cells", disable=not enabled, dynamic_ncols=True)
 
 
+def _plan(bench: str, grid: "Grid", max_cells: Optional[int]) -> Tuple["BenchmarkResult", List[Cell], List[Cell]]:
+    """Record the grid in ``bench`` and split its cells into done (in the result) and to do in this call."""
+    result = BenchmarkResult()
+    cells = grid.cells()
+    save_grid(bench, grid)
+    todo = _pending(bench, cells, result)
+    if max_cells is not None:
+        result.pending = [c.name for c in todo[max_cells:]]
+        todo = todo[:max_cells]
+    return result, cells, todo
+
+
 def _pending(bench: str, cells: Sequence[Cell], result: BenchmarkResult) -> List[Cell]:
     todo = []
     for cell in cells:
@@ -372,13 +384,7 @@ def run_local(
     :param max_cells: run at most that many cells in this call (the rest stay pending)
     :param env: environment of the train processes (default: this process's)
     """
-    result = BenchmarkResult()
-    cells = grid.cells()
-    save_grid(bench, grid)
-    todo = _pending(bench, cells, result)
-    if max_cells is not None:
-        result.pending = [c.name for c in todo[max_cells:]]
-        todo = todo[:max_cells]
+    result, cells, todo = _plan(bench, grid, max_cells)
     jobs = max(1, jobs or os.cpu_count() or 1)
     bar = _progress(len(cells) - len(result.pending), len(result.skipped), progress)
     with bar, ThreadPoolExecutor(max_workers=jobs) as pool:
@@ -431,13 +437,7 @@ def run_ray(
     :param num_cpus: CPUs of a ``local`` instance (default: all)
     """
     ray = require("ray", "cluster")
-    result = BenchmarkResult()
-    cells = grid.cells()
-    save_grid(bench, grid)
-    todo = _pending(bench, cells, result)
-    if max_cells is not None:
-        result.pending = [c.name for c in todo[max_cells:]]
-        todo = todo[:max_cells]
+    result, cells, todo = _plan(bench, grid, max_cells)
     started_here = not ray.is_initialized()
     if started_here:
         # Workers import edrd_sb3 from the same place as this process (the nodes need it installed).
