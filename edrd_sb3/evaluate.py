@@ -21,7 +21,7 @@ from edrd_sb3.core.decomposition import reward_shares
 from edrd_sb3.core.layout import TeamLayout
 from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.demonstrations import load_demonstrations
-from edrd_sb3.envs.registry import env_agent_types, import_env_modules, make_parallel_env
+from edrd_sb3.envs.registry import evaluation_env_kwargs, env_agent_types, import_env_modules, make_parallel_env
 from edrd_sb3.sb3.policies import load_model
 from edrd_sb3.sb3.team_evaluation import (
     EP_LENGTH, TEAM_RETURN, TEST_SEED_OFFSET, evaluate_team_policy, nan_mean, nan_std, record_team_episode,
@@ -276,7 +276,7 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
     import_env_modules(list(dict.fromkeys([*(saved.get("imports") or []), *args.imports])))
     env = str(saved.get("env") or args.env)
     model_path = select_model_path(paths, args.load_best, args.load_checkpoint, args.load_last_checkpoint)
-    env_kwargs = {**run_env_kwargs(paths), **parse_key_values(args.env_kwargs)}
+    env_kwargs = evaluation_env_kwargs(env, {**run_env_kwargs(paths), **parse_key_values(args.env_kwargs)})
     vecnormalize = None if args.no_norm else vecnormalize_for_model(model_path)
     model = load_model(model_path, args.algo, device=args.device)
     deterministic = not args.stochastic
@@ -290,6 +290,7 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
         f"{args.algo} on {env}: {model_path}"
         f"{' (+ ' + os.path.basename(vecnormalize) + ')' if vecnormalize else ''}, {args.n_episodes} "
         f"{'deterministic' if deterministic else 'stochastic'} episodes, seeds {args.seed}..{args.seed + args.n_episodes - 1}"
+        f"{', env kwargs ' + str(env_kwargs) if env_kwargs else ''}"
     )
     print(format_table(results, title), file=out)
     if args.gif is not None:

@@ -271,3 +271,21 @@ def test_expert_reaches_the_goal_on_32x32(density):
         info = run_episode(env, expert, seed)["infos"]["agent_0"]
         assert info["success"] == 1.0 and info["collision"] == 0.0
         assert info["makespan"] <= 2 * 32
+
+
+def test_evaluation_uses_the_held_out_maps_unless_told_otherwise():
+    from edrd_sb3.envs.registry import evaluation_env_kwargs
+
+    assert evaluation_env_kwargs("formation-32-0.15") == {"map_pool": "eval"}
+    assert evaluation_env_kwargs("formation-32-0.15", {"map_pool": "train", "max_steps": 9}) == {"map_pool": "train", "max_steps": 9}
+    assert evaluation_env_kwargs("spread", {"N": 4}) == {"N": 4}
+
+
+def test_train_scores_its_final_model_on_held_out_maps(tmp_path):
+    from edrd_sb3 import train
+
+    summary = train.main(
+        ["--algo", "ppo", "--env", "formation-32-0.15", "--reward", "team", "-n", "64", "-f", str(tmp_path), "--verbose", "0",
+         "--eval-freq", "0", "--final-eval-episodes", "1", "-params", "n_envs:1", "n_steps:32", "batch_size:32", "n_epochs:1"]
+    )
+    assert summary["final_eval_env_kwargs"] == {"map_pool": "eval"}

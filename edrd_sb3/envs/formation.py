@@ -516,6 +516,7 @@ for _size in PAPER_MAP_SIZES:
                 default_kwargs=dict(map_size=_size, obstacle_density=_density, **_DEFAULTS),
                 expert="edrd_sb3.experts.formation_planner:FormationExpert",
                 episode_metrics=formation_metrics,
+                eval_kwargs={"map_pool": "eval"},  # final and CLI evaluations run on held-out maps
                 description=(
                     f"Formation grid world {_size}x{_size}, obstacle density {_density}, 3 agents, ECBS expert; "
                     f"paper demos: {PAPER_DEMO_COUNTS[_size]}"

@@ -39,6 +39,8 @@ class EnvSpec:
     :param description: one line shown in listings and error messages
     :param agent_types: type of each agent in ``possible_agents`` order (agents of one type share a
         discriminator); default: the agent name without its ``_<index>`` suffix
+    :param eval_kwargs: overrides used when a trained policy is evaluated on held-out episodes (e.g.
+        the formation world's held-out maps, ``{"map_pool": "eval"}``); the user's own kwargs win
     """
 
     name: str
@@ -48,6 +50,7 @@ class EnvSpec:
     episode_metrics: Optional[MetricsFn] = None
     description: str = ""
     agent_types: Optional[Sequence[str]] = None
+    eval_kwargs: Dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if self.agent_types is not None:
@@ -199,6 +202,12 @@ def get_env_spec(name: str) -> EnvSpec:
         f"Unknown env {name!r}.{hint} Known envs: {', '.join(list_envs())}. For your own env pass "
         "--env package.module:make_env, or --import the module that registers it."
     )
+
+
+def evaluation_env_kwargs(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
+    """The env kwargs for evaluating on held-out episodes: the spec's ``eval_kwargs`` under ``env_kwargs``."""
+    spec = env_spec_or_none(env)
+    return {**(spec.eval_kwargs if spec is not None else {}), **(env_kwargs or {})}
 
 
 def make_parallel_env(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = None) -> ParallelEnv:

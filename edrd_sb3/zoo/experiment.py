@@ -27,7 +27,7 @@ from edrd_sb3.core.atomic import atomic_write_text
 from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.demonstrations import DemonstrationError, Demonstrations, load_demonstrations, save_demonstrations
 from edrd_sb3.data.recorder import collect_demonstrations
-from edrd_sb3.envs.registry import env_folder_name, get_env_spec, import_env_modules, list_envs
+from edrd_sb3.envs.registry import evaluation_env_kwargs, env_folder_name, get_env_spec, import_env_modules, list_envs
 from edrd_sb3.sb3.behavior_cloning import BCResult, CriticWarmupCallback, behavior_clone
 from edrd_sb3.sb3.callbacks import EDRDCallback
 from edrd_sb3.sb3.internals import check_dependency_internals
@@ -429,15 +429,18 @@ class ExperimentManager:
                 f"Saved {', '.join(saved)}.\nContinue with: python -m edrd_sb3.train -i {paths.root}"
             )
         elif args.final_eval_episodes > 0:
+            eval_kwargs = evaluation_env_kwargs(args.env, self.env_kwargs)
             results = evaluate_team_policy(
                 model,
                 args.env,
                 n_episodes=args.final_eval_episodes,
-                env_kwargs=self.env_kwargs,
+                env_kwargs=eval_kwargs,
                 seed=args.seed + TEST_SEED_OFFSET,
                 vecnormalize=self.vec_normalize,
             )
             returns = results["team_return"]
+            if eval_kwargs != self.env_kwargs:
+                summary["final_eval_env_kwargs"] = eval_kwargs
             summary["final_mean_team_return"] = float(returns.mean())
             summary["final_std_team_return"] = float(returns.std())
             summary["final_eval_episodes"] = len(returns)
