@@ -33,7 +33,7 @@ def test_rewards_of_a_team_sum_to_its_team_reward(case, sign_aware):
     shares = reward_shares(d, team_r, sign_aware=sign_aware)
     np.testing.assert_allclose(shares.sum(axis=1), 1.0, rtol=1e-9)
     assert (shares >= 0).all()
-    rewards = decompose_rewards(d, team_r, sign_aware=sign_aware)
+    rewards = decompose_rewards(d, team_r, sign_aware=sign_aware, bonus_coef=0.0)
     np.testing.assert_allclose(rewards.sum(axis=1), team_r, rtol=1e-9, atol=1e-9)
 
 
@@ -45,17 +45,17 @@ def test_more_expert_like_means_more_reward_for_both_signs(case, agent, delta):
     d = np.clip(d, 0.05, 0.6)
     raised = d.copy()
     raised[:, agent] += delta
-    before = decompose_rewards(d, team_r, sign_aware=True)[:, agent]
-    after = decompose_rewards(raised, team_r, sign_aware=True)[:, agent]
+    before = decompose_rewards(d, team_r, sign_aware=True, bonus_coef=0.0)[:, agent]
+    after = decompose_rewards(raised, team_r, sign_aware=True, bonus_coef=0.0)[:, agent]
     # A larger D never lowers the agent's reward: a larger share of a gain, a smaller share of a penalty.
     assert (after >= before - 1e-9).all()
 
 
 def test_sign_aware_gives_the_penalty_to_the_least_expert_like_agent():
     d = np.array([[0.9, 0.5, 0.1]])
-    penalty = decompose_rewards(d, np.array([-3.0]), sign_aware=True)[0]
+    penalty = decompose_rewards(d, np.array([-3.0]), sign_aware=True, bonus_coef=0.0)[0]
     assert np.argmin(penalty) == 2 and np.argmax(penalty) == 0
-    gain = decompose_rewards(d, np.array([3.0]), sign_aware=True)[0]
+    gain = decompose_rewards(d, np.array([3.0]), sign_aware=True, bonus_coef=0.0)[0]
     assert np.argmax(gain) == 0
 
 
@@ -64,9 +64,9 @@ def test_literal_mode_is_paper_eq_20():
     team_r = np.array([-3.0, 2.0])
     d_paper = 1.0 - d  # the paper's D is the probability of being the agent
     eq20 = np.log(d_paper) / np.log(d_paper).sum(axis=1, keepdims=True) * team_r[:, None]
-    np.testing.assert_allclose(decompose_rewards(d, team_r, sign_aware=False), eq20)
+    np.testing.assert_allclose(decompose_rewards(d, team_r, sign_aware=False, bonus_coef=0.0), eq20)
     # The trap the sign-aware default avoids: literally, the most expert-like agent pays most.
-    assert np.argmin(decompose_rewards(d, team_r, sign_aware=False)[0]) == 0
+    assert np.argmin(decompose_rewards(d, team_r, sign_aware=False, bonus_coef=0.0)[0]) == 0
 
 
 def test_edge_cases():
@@ -76,9 +76,9 @@ def test_edge_cases():
     assert np.isfinite(expert_scores(np.array([0.0, 1.0]))).all()
     assert np.isfinite(blame_scores(np.array([0.0, 1.0]))).all()
     # a team of one gets R
-    np.testing.assert_allclose(decompose_rewards(np.array([[0.3]]), np.array([-5.0]), sign_aware=True), [[-5.0]])
+    np.testing.assert_allclose(decompose_rewards(np.array([[0.3]]), np.array([-5.0]), sign_aware=True, bonus_coef=0.0), [[-5.0]])
     # zero team reward -> zero rewards
-    np.testing.assert_allclose(decompose_rewards(np.array([[0.3, 0.9]]), np.array([0.0]), sign_aware=True), 0.0)
+    np.testing.assert_allclose(decompose_rewards(np.array([[0.3, 0.9]]), np.array([0.0]), sign_aware=True, bonus_coef=0.0), 0.0)
 
 
 @settings(max_examples=100, deadline=None)
@@ -86,7 +86,7 @@ def test_edge_cases():
 def test_inactive_agents_get_nothing_and_the_rest_still_sum_to_r(case, data):
     d, team_r = case
     active = data.draw(arrays(bool, d.shape))
-    rewards = decompose_rewards(d, team_r, sign_aware=True, active=active)
+    rewards = decompose_rewards(d, team_r, sign_aware=True, bonus_coef=0.0, active=active)
     assert (rewards[~active] == 0).all()
     has_active = active.any(axis=1)
     np.testing.assert_allclose(rewards.sum(axis=1)[has_active], team_r[has_active], atol=1e-9)
@@ -95,7 +95,7 @@ def test_inactive_agents_get_nothing_and_the_rest_still_sum_to_r(case, data):
 
 def test_bonus_adds_the_expert_score_and_gail_ignores_r():
     d = np.array([[0.2, 0.8]])
-    base = decompose_rewards(d, np.array([1.0]), sign_aware=True)
+    base = decompose_rewards(d, np.array([1.0]), sign_aware=True, bonus_coef=0.0)
     with_bonus = decompose_rewards(d, np.array([1.0]), sign_aware=True, bonus_coef=0.5)
     np.testing.assert_allclose(with_bonus - base, 0.5 * expert_scores(d))
     np.testing.assert_allclose(imitation_rewards(d), -np.log(1 - d))

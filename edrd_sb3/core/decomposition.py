@@ -76,7 +76,7 @@ def decompose_rewards(
     d: np.ndarray,
     team_reward: np.ndarray,
     sign_aware: bool,
-    bonus_coef: float = 0.0,
+    bonus_coef: float,
     active: Optional[np.ndarray] = None,
     eps: float = DEFAULT_EPS,
 ) -> np.ndarray:
@@ -94,7 +94,7 @@ def rewards_from_shares(
     shares: np.ndarray,
     d: np.ndarray,
     team_reward: np.ndarray,
-    bonus_coef: float = 0.0,
+    bonus_coef: float,
     active: Optional[np.ndarray] = None,
     eps: float = DEFAULT_EPS,
 ) -> np.ndarray:

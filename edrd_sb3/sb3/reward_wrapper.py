@@ -11,7 +11,7 @@ from edrd_sb3.core.decomposition import DEFAULT_EPS, imitation_rewards, normaliz
 from edrd_sb3.core.layout import TeamLayout, make_layout
 from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.demonstrations import Demonstrations, load_demonstrations, validate_demonstrations
-from edrd_sb3.sb3.vec_env import PettingZooVecEnv, active_mask, find_wrapper, team_rewards
+from edrd_sb3.sb3.vec_env import DEFAULT_TEAM_REDUCTION, PettingZooVecEnv, active_mask, find_wrapper, team_rewards
 
 REPAIR_HINT = (
     "build the VecEnv with edrd_sb3.make_vec_env, or pass SuperSuit's concat_vec_envs_v1(...) output through "
@@ -23,7 +23,7 @@ REPAIR_HINT = (
 REWARD_MODES = ("edrd", "team", "uniform", "gail")
 
 
-def uses_discriminator(mode: str, bonus_coef: float = 0.0) -> bool:
+def uses_discriminator(mode: str, bonus_coef: float) -> bool:
     """Whether reward ``mode`` (with an imitation bonus of ``bonus_coef``) needs a reward model."""
     return mode in ("edrd", "gail") or bonus_coef != 0.0
 
@@ -132,7 +132,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
         mode: str = "edrd",
         sign_aware: bool = True,
         bonus_coef: float = 0.0,
-        team_reduction: str = "mean",
+        team_reduction: str = DEFAULT_TEAM_REDUCTION,
         reward_model: Optional[EDRDRewardModel] = None,
         eps: float = DEFAULT_EPS,
         seed: Optional[int] = None,

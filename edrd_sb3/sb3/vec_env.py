@@ -28,8 +28,12 @@ from edrd_sb3.sb3.internals import (
 )
 
 
+# How the slot rewards of a team make its team reward R: "mean" (MPE gives every agent R) or "sum".
+DEFAULT_TEAM_REDUCTION = "mean"
+
+
 def team_rewards(
-    rewards: np.ndarray, layout: TeamLayout, reduce: str = "mean", active: Optional[np.ndarray] = None
+    rewards: np.ndarray, layout: TeamLayout, reduce: str = DEFAULT_TEAM_REDUCTION, active: Optional[np.ndarray] = None
 ) -> np.ndarray:
     """
     The team reward R of every team from the per-slot rewards, shape ``(n_teams,)``.
@@ -156,7 +160,7 @@ class TeamVecMonitor(VecEnvWrapper):
     :param team_reduction: how slot rewards make the team reward (``"mean"`` or ``"sum"``)
     """
 
-    def __init__(self, venv: VecEnv, layout: TeamLayout, filename: Optional[str] = None, team_reduction: str = "mean"):
+    def __init__(self, venv: VecEnv, layout: TeamLayout, filename: Optional[str] = None, team_reduction: str = DEFAULT_TEAM_REDUCTION):
         super().__init__(venv)
         self.layout = layout
         self.team_reduction = team_reduction
@@ -215,7 +219,7 @@ def make_vec_env(
     monitor: bool = True,
     monitor_file: Optional[str] = None,
     black_death: bool = True,
-    team_reduction: str = "mean",
+    team_reduction: str = DEFAULT_TEAM_REDUCTION,
 ) -> Tuple[VecEnv, TeamLayout]:
     """
     Build a parameter-shared SB3 VecEnv from a PettingZoo ParallelEnv.
@@ -271,7 +275,7 @@ def repair_vec_env(
     seed: Optional[int] = None,
     monitor: bool = True,
     monitor_file: Optional[str] = None,
-    team_reduction: str = "mean",
+    team_reduction: str = DEFAULT_TEAM_REDUCTION,
 ) -> Tuple[VecEnv, TeamLayout]:
     """
     Turn a VecEnv built by hand with SuperSuit, ``ss.concat_vec_envs_v1(ss.pettingzoo_env_to_vec_env_v1(env),
