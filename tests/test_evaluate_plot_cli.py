@@ -14,6 +14,7 @@ from edrd_sb3 import EDRDRewardWrapper, collect_demonstrations, make_vec_env
 from edrd_sb3 import evaluate, plot
 from edrd_sb3.zoo.runs import vecnormalize_for_model
 from edrd_sb3.zoo.runs import RunPaths, find_run, new_run, read_run_yaml, run_env_kwargs
+from edrd_sb3.zoo import curves
 
 ENV_KWARGS = {"max_cycles": 5}
 
@@ -101,10 +102,10 @@ def test_plot_writes_a_png(tmp_path):
     plot.main(["-f", str(logs), "--algo", "ppo", "--env", "spread", "-o", str(output)])
     data = output.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 1000
-    curves = [plot.load_curve(find_run(str(logs), "ppo", "spread", i), i, "ppo", "spread") for i in (1, 5)]
-    assert curves[0].source == "evaluations" and curves[0].reward == "edrd"
-    assert plot.run_reward_mode(find_run(str(logs), "ppo", "spread", 3)) == "team"  # from config.yml
-    assert curves[1].source == "monitor" and curves[1].timesteps[-1] == 30 * 25 * 3  # team steps x 3 agents
+    loaded = [curves.load_curve(find_run(str(logs), "ppo", "spread", i), i, "ppo", "spread") for i in (1, 5)]
+    assert loaded[0].source == "evaluations" and loaded[0].reward == "edrd"
+    assert curves.run_reward_mode(find_run(str(logs), "ppo", "spread", 3)) == "team"  # from config.yml
+    assert loaded[1].source == "monitor" and loaded[1].timesteps[-1] == 30 * 25 * 3  # team steps x 3 agents
 
 
 def test_plot_labels_must_match_the_curves(tmp_path):

@@ -11,10 +11,12 @@ from edrd_sb3.zoo.errors import ConfigurationError
 import torch as th
 import yaml
 
-from edrd_sb3 import EnvSpec, evaluate, get_env_spec, make_vec_env, plot, register_env, train
+from edrd_sb3 import EnvSpec, get_env_spec, make_vec_env, plot, register_env, train
 from edrd_sb3.data.demonstrations import load_demonstrations
 from edrd_sb3.envs.registry import UnknownEnvError, env_folder_name, import_env_modules
 from edrd_sb3.zoo.runs import find_run
+from edrd_sb3.zoo import gif
+from edrd_sb3.zoo import curves
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REF = "examples.my_env:make_env"
@@ -139,9 +141,9 @@ def test_an_env_without_expert_names_the_flags_that_exist(tmp_path, team_env_fac
 def test_the_gif_overlay_changes_pixels_and_keeps_one_frame_per_step():
     frames = [np.zeros((60, 60, 3), dtype=np.uint8)] * 3
     names, rewards = ["guide_0", "walker_0"], [-1.0, -0.5, 0.0]
-    plain = evaluate.annotate_frames(frames, names, rewards)
+    plain = gif.annotate_frames(frames, names, rewards)
     shares = np.array([[0.2, 0.8], [0.5, 0.5], [0.9, 0.1]])
-    bars = evaluate.annotate_frames(frames, names, rewards, shares, 1.0 - shares)
+    bars = gif.annotate_frames(frames, names, rewards, shares, 1.0 - shares)
     assert len(plain) == len(bars) == 3
     assert plain[0].shape[1] > 60 * 4  # a panel beside the (scaled-up) frame
     assert not np.array_equal(plain[0], plain[1])  # the step and the return so far change
@@ -154,11 +156,11 @@ def test_plot_marks_the_final_evaluation_from_summary_yml(tmp_path):
 
     logs = tmp_path / "logs"
     with_summary, without = write_fake_run(logs, "edrd", 0), write_fake_run(logs, "edrd", 1)
-    with open(os.path.join(with_summary.root, plot.SUMMARY_FILE), "w") as f:
+    with open(with_summary.summary, "w") as f:
         yaml.safe_dump({"final_mean_team_return": -19.6, "final_std_team_return": 3.0, "num_timesteps": 5000}, f)
-    curve = plot.load_curve(with_summary, 1, "ppo", "spread")
+    curve = curves.load_curve(with_summary, 1, "ppo", "spread")
     assert curve.final == (5000.0, -19.6, 3.0)
-    assert plot.load_curve(without, 2, "ppo", "spread").final is None  # older runs have no summary.yml
-    assert plot.aggregate_final([curve]) == (5000.0, -19.6, 3.0)
+    assert curves.load_curve(without, 2, "ppo", "spread").final is None  # older runs have no summary.yml
+    assert curves.aggregate_final([curve]) == (5000.0, -19.6, 3.0)
     plot.main(["-f", str(logs), "--algo", "ppo", "--env", "spread", "--group-by", "none", "-o", str(tmp_path / "c.png")])
     assert (tmp_path / "c.png").stat().st_size > 1000

@@ -17,6 +17,7 @@ from edrd_sb3.sb3.policies import saved_timesteps
 from edrd_sb3.zoo import experiment
 from edrd_sb3.zoo.snapshots import StopOnRequestCallback, resume_point
 from edrd_sb3.zoo.runs import RunPaths
+from edrd_sb3.zoo import curves
 
 # 2 copies x 3 agents = 6 slots, 32 steps per rollout: 192 timesteps per rollout.
 TINY = ["-params", "n_envs:2", "n_steps:32", "edrd.n_updates:2", "edrd.batch_size:64"]
@@ -116,12 +117,11 @@ def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(t
     second = train.main(["-i", first["run_folder"], "-f", str(tmp_path), "--verbose", "0", "--final-eval-episodes", "0", *evals])
     timesteps = np.load(RunPaths(second["run_folder"], "spread").evaluations)["timesteps"]
     assert timesteps.tolist() == [0, ROLLOUT, 2 * ROLLOUT, 3 * ROLLOUT, 4 * ROLLOUT]  # step 0 once, not again at -i
-    from edrd_sb3 import plot
     from edrd_sb3.zoo.runs import find_run
 
     runs = {i: find_run(str(tmp_path), "ppo", "spread", i) for i in (1, 2)}
-    assert plot.superseded_runs(runs) == {1: 2}
-    assert plot.superseded_runs({1: runs[1]}) == {}  # alone, the first run is still plotted
+    assert curves.superseded_runs(runs) == {1: 2}
+    assert curves.superseded_runs({1: runs[1]}) == {}  # alone, the first run is still plotted
 
 
 def test_sigterm_saves_and_exits_with_the_shells_code(tmp_path, tiny_demos):

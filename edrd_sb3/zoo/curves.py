@@ -1,0 +1,208 @@
+"""Learning curves of run folders: loading (``evaluations.npz``, else ``monitor.csv``; train's final
+evaluation from ``summary.yml``), grouping runs into seeds of one curve, and drawing them (matplotlib).
+"""
+
+import csv
+import os
+from dataclasses import dataclass
+from typing import Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from edrd_sb3.core.atomic import atomic_path
+from edrd_sb3.envs.registry import import_env_modules, make_parallel_env
+from edrd_sb3.zoo.runs import RunPaths, read_run_yaml, run_env_kwargs
+
+GROUP_BY = ("reward", "algo", "none")
+MONITOR_SUFFIX = ", training monitor"
+
+
+@dataclass
+class Curve:
+    """One run's curve: x in model timesteps, y the team return."""
+
+    run_id: int
+    algo: str
+    timesteps: np.ndarray
+    team_return: np.ndarray
+    source: str  # "evaluations" or "monitor"
+    reward: Optional[str]
+    final: Optional[Tuple[float, float, float]] = None  # train's final evaluation: (timesteps, mean, std)
+
+
+def final_evaluation(paths: RunPaths, last_timesteps: float) -> Optional[Tuple[float, float, float]]:
+    """
+    Train's final evaluation of a run, ``(timesteps, mean, std)`` of the team return, from
+    ``summary.yml`` in the run folder; ``None`` when the file or its numbers are missing.
+
+    :param paths: the run folder
+    :param last_timesteps: where to draw it when the summary gives no ``num_timesteps``
+    """
+    summary = read_run_yaml(paths.summary)
+    mean, std = summary.get("final_mean_team_return"), summary.get("final_std_team_return")
+    if not isinstance(mean, (int, float)):
+        return None
+    steps = summary.get("num_timesteps")
+    return (
+        float(steps) if isinstance(steps, (int, float)) else float(last_timesteps),
+        float(mean),
+        float(std) if isinstance(std, (int, float)) else 0.0,
+    )
+
+
+def run_reward_mode(paths: RunPaths) -> Optional[str]:
+    """
+    The reward mode of a run: ``reward`` in ``args.yml`` (the ``--reward`` flag), else the resolved
+    ``edrd.mode`` (or a top-level ``reward``) in ``config.yml``; ``None`` when neither says.
+    """
+    mode = paths.read_args().get("reward")
+    if mode is None:
+        config = paths.read_config()
+        edrd = config.get("edrd")
+        mode = edrd.get("mode") if isinstance(edrd, dict) else None
+        mode = config.get("reward") if mode is None else mode
+    return None if mode is None else str(mode)
+
+
+def n_agents_of(env: str, paths: RunPaths) -> int:
+    """Agents per team of ``env`` (to turn monitor team-steps into model timesteps); 1 if unknown."""
+    try:
+        saved = paths.read_args()
+        import_env_modules(saved.get("imports") or [])
+        par_env = make_parallel_env(str(saved.get("env") or env), run_env_kwargs(paths))
+    except (KeyError, TypeError, ValueError):
+        return 1
+    n_agents = len(par_env.possible_agents)
+    par_env.close()
+    return n_agents
+
+
+def load_monitor(path: str) -> Tuple[np.ndarray, np.ndarray]:
+    """Team return and length of every team episode of a ``TeamVecMonitor`` CSV."""
+    with open(path, encoding="utf-8") as file:
+        lines = [line for line in file if not line.startswith("#")]
+    rows = list(csv.DictReader(lines))
+    if not rows:
+        raise ValueError(f"{path} holds no finished episode yet.")
+    return np.array([float(r["r"]) for r in rows]), np.array([int(float(r["l"])) for r in rows])
+
+
+def load_curve(paths: RunPaths, run_id: int, algo: str, env: str, window: int = 100) -> Curve:
+    """
+    A run's learning curve from ``evaluations.npz`` (mean over evaluation episodes), or else
+    from ``monitor.csv``: rolling mean over ``window`` team episodes, x = team steps so far times
+    the agents per team (the model's timesteps count agent slots).
+    """
+    reward = run_reward_mode(paths)
+    if os.path.isfile(paths.evaluations):
+        with np.load(paths.evaluations, allow_pickle=False) as data:
+            if "timesteps" not in data or "results" not in data:
+                raise ValueError(f"{paths.evaluations} lacks 'timesteps'/'results'; was it written by TeamEvalCallback?")
+            timesteps = np.asarray(data["timesteps"], dtype=np.float64)
+            results = np.asarray(data["results"], dtype=np.float64).reshape(len(timesteps), -1)
+        final = final_evaluation(paths, timesteps[-1] if len(timesteps) else 0.0)
+        return Curve(run_id, algo, timesteps, results.mean(axis=1), "evaluations", reward, final)
+    if os.path.isfile(paths.monitor):
+        returns, lengths = load_monitor(paths.monitor)
+        window = max(1, min(window, len(returns)))
+        smooth = np.convolve(returns, np.ones(window) / window, mode="valid")
+        steps = np.cumsum(lengths)[window - 1 :] * n_agents_of(env, paths)
+        final = final_evaluation(paths, steps[-1] if len(steps) else 0.0)
+        return Curve(run_id, algo, steps.astype(np.float64), smooth, "monitor", reward, final)
+    raise FileNotFoundError(
+        f"Run {paths.root} has neither evaluations.npz nor monitor.csv: train with --eval-freq > 0."
+    )
+
+
+def superseded_runs(runs: Dict[int, RunPaths]) -> Dict[int, int]:
+    """``{run id: id of the run that continued it}`` among ``runs`` (``continues_run`` in ``args.yml``):
+    a continued run's ``evaluations.npz`` starts with its predecessor's, so plotting both counts it twice."""
+    by_root = {os.path.abspath(paths.root): run_id for run_id, paths in runs.items()}
+    continued: Dict[int, int] = {}
+    for run_id, paths in runs.items():
+        parent = paths.read_args().get("continues_run")
+        if parent is not None and os.path.abspath(parent) in by_root:
+            continued[by_root[os.path.abspath(parent)]] = run_id
+    return continued
+
+
+def group_label(curve: Curve, group_by: str, several_algos: bool) -> str:
+    """The legend entry a run belongs to."""
+    run = f"{curve.algo} run {curve.run_id}" if several_algos else f"run {curve.run_id}"
+    if group_by == "reward":
+        label = curve.reward if curve.reward is not None else run
+        if several_algos and curve.reward is not None:
+            label = f"{curve.algo} {label}"
+    elif group_by == "algo":
+        label = curve.algo
+    else:
+        label = run
+    return label + (MONITOR_SUFFIX if curve.source == "monitor" else "")
+
+
+def aggregate(curves: Sequence[Curve]) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """
+    Mean and std over the runs of one group, on a common x grid: the timesteps shared by all runs
+    if they agree, else the shortest run's points inside the range every run covers (interpolated).
+    """
+    if all(np.array_equal(c.timesteps, curves[0].timesteps) for c in curves):
+        x = curves[0].timesteps
+        ys = np.stack([c.team_return for c in curves])
+    else:
+        lo = max(c.timesteps[0] for c in curves)
+        hi = min(c.timesteps[-1] for c in curves)
+        shortest = min(curves, key=lambda c: len(c.timesteps))
+        x = shortest.timesteps[(shortest.timesteps >= lo) & (shortest.timesteps <= hi)]
+        if len(x) == 0:
+            x = np.array([lo, hi]) if hi >= lo else np.array([hi])
+        ys = np.stack([np.interp(x, c.timesteps, c.team_return) for c in curves])
+    return x, ys.mean(axis=0), ys.std(axis=0)
+
+
+def aggregate_final(curves: Sequence[Curve]) -> Optional[Tuple[float, float, float]]:
+    """The final evaluation of a group: one run's mean +- its std over episodes; several runs' mean
+    +- std over seeds (as the band); ``None`` unless every run has one."""
+    finals = [c.final for c in curves]
+    if not finals or any(f is None for f in finals):
+        return None
+    steps, means, stds = (np.array(v, dtype=np.float64) for v in zip(*finals))
+    if len(finals) == 1:
+        return float(steps[0]), float(means[0]), float(stds[0])
+    return float(steps.mean()), float(means.mean()), float(means.std())
+
+
+def plot_curves(
+    groups: Dict[str, List[Curve]], output: str, title: str, xlabel: str = "timesteps (agent slot steps)"
+) -> str:
+    """Draw one line (mean) and band (+- std over seeds) per group, save a PNG atomically."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as err:
+        raise ImportError("Plotting needs matplotlib: pip install 'edrd_sb3[plots]' (or pip install matplotlib).") from err
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    for label, curves in groups.items():
+        x, mean, std = aggregate(curves)
+        seeds = f"{len(curves)} seed{'s' if len(curves) > 1 else ''}"
+        (line,) = ax.plot(x, mean, marker="o" if len(x) < 30 else None, markersize=3, label=f"{label} ({seeds})")
+        if len(curves) > 1:
+            ax.fill_between(x, mean - std, mean + std, color=line.get_color(), alpha=0.2, linewidth=0)
+        final = aggregate_final(curves)
+        if final is not None:
+            spread = "std over episodes" if len(curves) == 1 else "std over seeds"
+            ax.errorbar(
+                [final[0]], [final[1]], yerr=[final[2]], color=line.get_color(), marker="D", markersize=6, capsize=4,
+                linestyle="none", label=f"{label}: final evaluation ({final[1]:.1f} ± {final[2]:.1f}, {spread})",
+            )
+    ax.set_title(title)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("true team return (band: ± std over seeds)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    fig.tight_layout()
+    with atomic_path(output, suffix=".png") as tmp:
+        fig.savefig(tmp, dpi=120)
+    plt.close(fig)
+    return output
