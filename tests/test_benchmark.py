@@ -207,3 +207,20 @@ def test_tsne_writes_a_png(local_bench, tmp_path):
     assert out.stat().st_size > 0 and set(distances) == {"edrd", "team"}
     assert all(np.isfinite(d) and d > 0 for d in distances.values())
     assert report.energy_distance(np.zeros((5, 2)), np.zeros((4, 2))) == pytest.approx(0.0)
+
+
+def test_a_cell_waiting_for_a_job_slot_is_queued_not_running(tmp_path, monkeypatch):
+    from edrd_sb3.zoo import benchmark as bm
+
+    grid = bm.grid_from_dict({"envs": ["spread"], "algos": ["ppo"], "rewards": ["team"], "seeds": [0, 1]})
+    seen = {}
+
+    def fake_execute(cell, cell_folder, train_args, env=None):
+        seen[cell.name] = {c.name: bm.cell_status(str(tmp_path), c) for c in grid.cells()}
+        raise RuntimeError("not training in this test")
+
+    monkeypatch.setattr(bm, "execute_cell", fake_execute)
+    bm.run_local(str(tmp_path), grid, jobs=1, progress=False)
+    first, second = [c.name for c in grid.cells()]
+    assert seen[first] == {first: "running", second: "queued"}
+    assert seen[second][second] == "running"

@@ -297,7 +297,7 @@ def execute_cell(cell: Cell, cell_folder: str, train_args: Sequence[str], env: O
 
 # -- the state of a benchmark folder --------------------------------------------------------------------
 def write_state(bench: str, cell: Cell, status: str, **fields: Any) -> None:
-    """Record the cell's status (``running``, ``done``, ``failed``) in ``<bench>/<cell>/cell.yml``, atomically."""
+    """Record the cell's status (``queued``, ``running``, ``done``, ``failed``) in ``<bench>/<cell>/cell.yml``, atomically."""
     path = os.path.join(bench, cell.name, CELL_STATE)
     state = read_yaml(path)
     state.update(cell.to_dict(), status=status, updated=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **fields)
@@ -390,8 +390,8 @@ def run_local(
     with bar, ThreadPoolExecutor(max_workers=jobs) as pool:
         futures = {}
         for cell in todo:
-            write_state(bench, cell, "running", executor="local")
-            futures[pool.submit(execute_cell, cell, os.path.join(bench, cell.name), grid.train_args, env)] = cell
+            write_state(bench, cell, "queued", executor="local")
+            futures[pool.submit(_run_local, bench, cell, grid.train_args, env)] = cell
         running = set(futures)
         while running:
             finished, running = wait(running, return_when=FIRST_COMPLETED)
@@ -399,6 +399,11 @@ def run_local(
                 _collect(bench, futures[future], future.result, result)
                 bar.update(1)
     return result
+
+
+def _run_local(bench: str, cell: Cell, train_args: Sequence[str], env: Optional[Mapping[str, str]]) -> Dict[str, Any]:
+    write_state(bench, cell, "running", executor="local")  # now, not when queued behind --jobs others
+    return execute_cell(cell, os.path.join(bench, cell.name), train_args, env)
 
 
 def _collect(bench: str, cell: Cell, get: Callable[[], Mapping[str, Any]], result: BenchmarkResult) -> None:
