@@ -224,3 +224,34 @@ def test_a_cell_waiting_for_a_job_slot_is_queued_not_running(tmp_path, monkeypat
     first, second = [c.name for c in grid.cells()]
     assert seen[first] == {first: "running", second: "queued"}
     assert seen[second][second] == "running"
+
+
+def test_report_prints_env_metrics_and_the_grids_published_numbers(tmp_path):
+    bench = str(tmp_path / "bench")
+    grid = bm.grid_from_dict({
+        "envs": ["spread"], "rewards": ["edrd"],
+        "reference": {"source": "paper Table 3", "values": {"spread": {"MAPPO": {"collisions": 0.25, "success": 0.9}}}},
+    })
+    bm.save_grid(bench, grid)
+    for seed in range(2):
+        fake_run(bench, bm.Cell("spread", "ppo", "edrd", bm.Variant(), seed), -20.0, -40.0)
+    markdown = report.write_report(bench, reps=200, plots=False)["markdown"]
+    assert "| method | collisions | success |" in markdown
+    assert "| edrd | 0.5 ± 0 | – |" in markdown
+    assert "| MAPPO (paper Table 3) | 0.25 | 0.9 |" in markdown
+    with pytest.raises(bm.GridError, match="reference"):
+        bm.grid_from_dict({"envs": ["spread"], "reference": {"values": {"spread": {"MAPPO": {"success": "90%"}}}}})
+
+
+@pytest.mark.parametrize("name, cells", [("formation_table3", 36), ("formation_large", 24), ("formation_fig7", 24)])
+def test_formation_grids_load_with_the_papers_numbers(name, cells):
+    from edrd_sb3.envs.registry import get_env_spec
+    from edrd_sb3.zoo import hyperparams as hp
+
+    grid = bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", f"{name}.yml"))
+    assert len(grid.cells()) == cells
+    for env in grid.envs:
+        get_env_spec(env)
+        hp.load_hyperparams("ppo", env)  # every env has a zoo entry (n_steps 1.5 x size, Table 1 demos)
+    if grid.reference:
+        assert set(grid.reference["values"]) <= set(grid.envs)

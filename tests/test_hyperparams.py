@@ -120,7 +120,7 @@ def test_resolved_config_round_trips_through_yaml(tmp_path):
     assert again == params
 
 
-@pytest.mark.parametrize("env", ["formation-32-0.05", "formation-64-0.15", "formation-128-0.15"])
+@pytest.mark.parametrize("env", [f"formation-{size}-{d}" for size in (32, 64, 128, 256, 512) for d in ("0.05", "0.15")])
 def test_formation_zoo_entries_follow_the_paper(env):
     size = int(env.split("-")[1])
     hyperparams = hp.load_hyperparams("ppo", env)

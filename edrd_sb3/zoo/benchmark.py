@@ -32,7 +32,7 @@ from edrd_sb3.zoo.runs import RunPaths, run_ids
 CELL_STATE = "cell.yml"
 GRID_FILE = "grid.yml"
 TRAIN_LOG = "train.log"
-GRID_KEYS = ("envs", "algos", "rewards", "seeds", "variants", "train_args")
+GRID_KEYS = ("envs", "algos", "rewards", "seeds", "variants", "train_args", "reference")
 
 
 class GridError(ValueError):
@@ -101,6 +101,8 @@ class Grid:
     variant's ``rewards``) and ``seeds``.
 
     :param train_args: extra train arguments of every cell (e.g. ``["-n", "2000000"]``)
+    :param reference: published numbers that ``report`` prints beside the measured ones:
+        ``{"source": "paper Table 3", "values": {env: {method: {metric: value}}}}``
     """
 
     envs: Sequence[str]
@@ -109,6 +111,7 @@ class Grid:
     seeds: Sequence[int] = (0,)
     variants: Sequence[Variant] = (Variant(),)
     train_args: Sequence[str] = ()
+    reference: Optional[Mapping[str, Any]] = None
 
     def __post_init__(self) -> None:
         if not self.envs:
@@ -141,6 +144,7 @@ class Grid:
             "variants": [
                 {k: v for k, v in dataclasses.asdict(variant).items() if v is not None} for variant in self.variants
             ],
+            **({"reference": dict(self.reference)} if self.reference else {}),
         }
 
 
@@ -196,7 +200,27 @@ def grid_from_dict(data: Mapping[str, Any], source: str = "grid") -> Grid:
         seeds=[int(s) for s in listed("seeds", [0])],
         variants=variants,
         train_args=_as_args(data.get("train_args"), f"train_args in {source}"),
+        reference=_reference(data.get("reference"), source),
     )
+
+
+def _reference(value: Any, source: str) -> Optional[Dict[str, Any]]:
+    """The grid's ``reference`` block, checked: ``{"source": str, "values": {env: {method: {metric: number}}}}``."""
+    if value is None:
+        return None
+    values = value.get("values") if isinstance(value, Mapping) else None
+    ok = isinstance(values, Mapping) and all(
+        isinstance(methods, Mapping) and all(
+            isinstance(metrics, Mapping) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in metrics.values())
+            for metrics in methods.values()
+        )
+        for methods in values.values()
+    )
+    if not ok:
+        raise GridError(
+            f"`reference` in {source} should be {{source: text, values: {{env: {{method: {{metric: number}}}}}}}}."
+        )
+    return {"source": str(value.get("source", "reference")), "values": dict(values)}
 
 
 def load_grid(path: str) -> Grid:

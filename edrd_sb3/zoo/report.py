@@ -13,11 +13,11 @@ import os
 import shlex
 import time
 import warnings
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from edrd_sb3.zoo.benchmark import CELL_STATE, load_curve, read_yaml, require
+from edrd_sb3.zoo.benchmark import CELL_STATE, GRID_FILE, load_curve, read_yaml, require
 from edrd_sb3.zoo.runs import RunPaths
 
 REFERENCE_REWARD = "edrd"
@@ -149,7 +149,10 @@ def _ci(point: float, ci: np.ndarray) -> str:
     return f"{point:.2f} [{ci[0]:.2f}, {ci[1]:.2f}]"
 
 
-def markdown_tables(runs: Sequence[Run], command: str, commit: Optional[str], reps: int = 10_000) -> str:
+def markdown_tables(
+    runs: Sequence[Run], command: str, commit: Optional[str], reps: int = 10_000,
+    reference_values: Optional[Mapping[str, Any]] = None,
+) -> str:
     """Markdown to paste into docs/results.md: a heading with the command and commit, a table per env."""
     run_commits = sorted({str(r.row["commit"]) for r in runs if r.row.get("commit")})
     lines = [
@@ -176,7 +179,34 @@ def markdown_tables(runs: Sequence[Run], command: str, commit: Optional[str], re
             lines.append(f"| {method} | {s['n']} ({seeds}) | {_ci(s['mean'], s['mean_ci'])} | "
                          f"{_ci(s['iqm'], s['iqm_ci'])} | {poi} | {wall:.0f} s |")
         lines.append("")
+        lines += metric_table(methods, (reference_values or {}).get("values", {}).get(env), (reference_values or {}).get("source"))
     return "\n".join(lines)
+
+
+def metric_table(
+    methods: Mapping[str, Sequence["Run"]], reference: Optional[Mapping[str, Mapping[str, float]]], source: Optional[str]
+) -> List[str]:
+    """
+    A markdown table of the env's metrics (final evaluation means, then mean ± std over seeds) per
+    method, with the grid's published ``reference`` rows beneath (e.g. the paper's Table 3).
+    """
+    names = sorted({k[len("final_mean_"):] for rs in methods.values() for r in rs for k in r.row
+                    if k.startswith("final_mean_") and k != "final_mean_team_return" and r.row[k] is not None})
+    names = [n for n in names if n != "ep_length"] + (["ep_length"] if any("final_mean_ep_length" in r.row for rs in methods.values() for r in rs) else [])
+    ref_names = sorted({m for metrics in (reference or {}).values() for m in metrics})
+    columns = list(dict.fromkeys(names + ref_names))
+    if not columns:
+        return []
+    lines = ["| method | " + " | ".join(columns) + " |", "|---" * (len(columns) + 1) + "|"]
+    for method, rs in methods.items():
+        cells = []
+        for name in columns:
+            values = np.array([r.row.get(f"final_mean_{name}") for r in rs if r.row.get(f"final_mean_{name}") is not None], float)
+            cells.append(f"{values.mean():.3g} ± {values.std():.2g}" if len(values) else "–")
+        lines.append(f"| {method} | " + " | ".join(cells) + " |")
+    for method, metrics in (reference or {}).items():
+        lines.append(f"| {method} ({source}) | " + " | ".join(f"{metrics[n]:.3g}" if n in metrics else "–" for n in columns) + " |")
+    return lines + [""]
 
 
 def _curve_matrix(runs: Sequence[Run]) -> Tuple[np.ndarray, np.ndarray]:
@@ -283,7 +313,8 @@ def write_report(bench: str, out_dir: Optional[str] = None, reps: int = 10_000, 
     os.makedirs(out_dir, exist_ok=True)
     command = shlex.join(["python", "-m", "edrd_sb3.benchmark", *argv]) if argv else (
         f"python -m edrd_sb3.benchmark report {shlex.quote(bench)}")
-    markdown = markdown_tables(runs, command, git_commit(), reps=reps)
+    grid = read_yaml(os.path.join(bench, GRID_FILE))
+    markdown = markdown_tables(runs, command, git_commit(), reps=reps, reference_values=grid.get("reference"))
     files = {"csv": write_csv(os.path.join(out_dir, "runs.csv"), runs), "markdown": os.path.join(out_dir, "report.md")}
     atomic_write_text(files["markdown"], markdown + "\n")
     files["plots"] = plot_learning_curves(runs, out_dir) + plot_demo_count(runs, out_dir) if plots else []
