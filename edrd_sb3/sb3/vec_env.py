@@ -18,6 +18,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvO
 
 from edrd_sb3.core.layout import TeamLayout, make_layout
 from edrd_sb3.envs.dead_agents import KeepDeadAgents
+from edrd_sb3.envs.global_state import StateInInfo, env_state_space
 from edrd_sb3.envs.registry import EnvLike, env_agent_types, make_parallel_env
 from edrd_sb3.sb3.internals import (
     in_process_parallel_envs,
@@ -68,13 +69,16 @@ class PettingZooVecEnv(VecEnv):
 
     :param venv: SuperSuit's gymnasium-style vectorised env
     :param layout: slot layout of ``venv``
+    :param state_space: space of the global state its infos carry (``make_vec_env(state_info=True)``,
+        see :class:`~edrd_sb3.envs.global_state.StateInInfo`), ``None`` when they carry none
     """
 
-    def __init__(self, venv: Any, layout: TeamLayout):
+    def __init__(self, venv: Any, layout: TeamLayout, state_space: Optional[Any] = None):
         if venv.num_envs != layout.num_envs:
             raise ValueError(f"The env has {venv.num_envs} slots but the layout describes {layout.num_envs}.")
         self.venv = venv
         self.layout = layout
+        self.state_space = state_space
         self.render_mode = getattr(venv, "render_mode", None)
         super().__init__(venv.num_envs, venv.observation_space, venv.action_space)
         self._team_seed: Optional[int] = None
@@ -216,6 +220,7 @@ def make_vec_env(
     monitor_file: Optional[str] = None,
     black_death: bool = True,
     team_reduction: str = "mean",
+    state_info: bool = False,
 ) -> Tuple[VecEnv, TeamLayout]:
     """
     Build a parameter-shared SB3 VecEnv from a PettingZoo ParallelEnv.
@@ -233,6 +238,9 @@ def make_vec_env(
         observation, reward 0, ``info["active"] = False``; see :class:`~edrd_sb3.envs.dead_agents.KeepDeadAgents`);
         ``False`` leaves them to SuperSuit, which refuses envs whose agents leave
     :param team_reduction: how slot rewards combine into the team reward, ``"mean"`` or ``"sum"``
+    :param state_info: when the env has a global ``state()``, put it into every slot's info for
+        :class:`~edrd_sb3.sb3.central_state.CentralStateVecEnv` (see
+        :class:`~edrd_sb3.envs.global_state.StateInInfo`); envs without one are left as they are
     :return: the VecEnv and its :class:`TeamLayout`
     """
     import supersuit as ss
@@ -245,18 +253,27 @@ def make_vec_env(
     check_parallel_env(par_env)
     if black_death:
         par_env = KeepDeadAgents(par_env)
+    state_space = env_state_space(par_env) if state_info else None  # check_parallel_env has reset it
+    if state_space is not None:
+        par_env = StateInInfo(par_env)
     agents = tuple(par_env.possible_agents)
     layout = TeamLayout(agents, n_envs * len(agents), env_agent_types(env, agents, agent_types))
     markov_env = ss.pettingzoo_env_to_vec_env_v1(par_env)
     concat = ss.concat_vec_envs_v1(markov_env, n_envs, num_cpus=num_cpus, base_class="gymnasium")
-    return _fixed_vec_env(concat, layout, seed, monitor, monitor_file, team_reduction), layout
+    return _fixed_vec_env(concat, layout, seed, monitor, monitor_file, team_reduction, state_space), layout
 
 
 def _fixed_vec_env(
-    concat: Any, layout: TeamLayout, seed: Optional[int], monitor: bool, monitor_file: Optional[str], team_reduction: str
+    concat: Any,
+    layout: TeamLayout,
+    seed: Optional[int],
+    monitor: bool,
+    monitor_file: Optional[str],
+    team_reduction: str,
+    state_space: Optional[Any] = None,
 ) -> VecEnv:
     """SuperSuit's gymnasium-style vec env -> :class:`PettingZooVecEnv` (-> :class:`TeamVecMonitor`), seeded."""
-    venv: VecEnv = PettingZooVecEnv(concat, layout)
+    venv: VecEnv = PettingZooVecEnv(concat, layout, state_space)
     if monitor:
         venv = TeamVecMonitor(venv, layout, filename=monitor_file, team_reduction=team_reduction)
     if seed is not None:
