@@ -7,6 +7,10 @@ of the expert action; the value function is left alone. When the model trains be
 first seeded with the demonstrations' observations (so BC and the first RL rollouts see the same
 inputs), then frozen for the duration of the cloning. :class:`CriticWarmupCallback` then lets RL
 train only the value function for a while, so the first advantages are not noise.
+
+A centralised-critic model (MAPPO, see :mod:`edrd_sb3.sb3.central_state`) is cloned from the same
+local observations: they are padded with zeros to the model's observation size, only the local
+part of the statistics is seeded, and the actor reads only the local part.
 """
 
 from dataclasses import dataclass
@@ -20,6 +24,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.data.demonstrations import Demonstrations
+from edrd_sb3.sb3.central_state import local_observation_space, pad_local_obs
 from edrd_sb3.sb3.internals import critic_modules, is_recurrent, lstm_state_shape
 
 
@@ -68,9 +73,20 @@ def split_by_episode(demos: Demonstrations, val_fraction: float, seed: int = 0) 
 
 
 def seed_normalization(vec_normalize: VecNormalize, demos: Demonstrations) -> None:
-    """Fold the demonstrations' observations into ``vec_normalize``'s running observation statistics."""
-    if vec_normalize.norm_obs:
-        vec_normalize.obs_rms.update(demos.obs.reshape(-1, *demos.obs.shape[2:]).astype(np.float64))
+    """Fold the demonstrations' observations into ``vec_normalize``'s running observation statistics.
+    With longer statistics (a central state after the local observation), only the local part moves:
+    the rest is updated with its own mean and variance."""
+    if not vec_normalize.norm_obs:
+        return
+    obs = demos.obs.reshape(-1, *demos.obs.shape[2:]).astype(np.float64)
+    rms = vec_normalize.obs_rms
+    if rms.mean.shape == obs.shape[1:]:
+        rms.update(obs)
+        return
+    local = obs.shape[1]
+    mean, var = rms.mean.copy(), rms.var.copy()
+    mean[:local], var[:local] = obs.mean(axis=0), obs.var(axis=0)
+    rms.update_from_moments(mean, var, len(obs))
 
 
 def _distribution(model: BaseAlgorithm, obs: th.Tensor):
@@ -133,13 +149,13 @@ def behavior_clone(
     """
     if epochs < 0 or batch_size < 1 or not 0.0 <= val_fraction < 1.0:
         raise ValueError("epochs must be >= 0, batch_size >= 1 and val_fraction in [0, 1).")
-    if demos.obs.shape[2:] != model.observation_space.shape:
-        raise ValueError(
-            f"The demonstrations observe {demos.obs.shape[2:]} per agent but the model {model.observation_space.shape}."
-        )
+    local_shape = local_observation_space(model.observation_space).shape
+    if demos.obs.shape[2:] != local_shape:
+        raise ValueError(f"The demonstrations observe {demos.obs.shape[2:]} per agent but the model {local_shape}.")
     split = split_by_episode(demos, val_fraction, seed)
     train, val = demos.pairs_of_agents(rows=split["train"]), demos.pairs_of_agents(rows=split["val"])
-    train["obs"], val["obs"] = train["obs"].astype(np.float32), val["obs"].astype(np.float32)
+    for part in (train, val):
+        part["obs"] = pad_local_obs(part["obs"].astype(np.float32), model.observation_space)
     if vec_normalize is not None:
         seed_normalization(vec_normalize, demos)
         train["obs"] = vec_normalize.normalize_obs(train["obs"]).astype(np.float32)

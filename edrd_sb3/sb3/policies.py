@@ -1,7 +1,8 @@
 """The algorithms a team policy is trained with, and how a saved one is read back.
 
-One registry of algorithms (:data:`ALGORITHMS`), one reader of the ``data`` JSON of a model zip,
-one model loader and one way to freeze ``VecNormalize`` statistics for acting.
+One registry of algorithms (:data:`ALGORITHMS`) and of the policies edrd_sb3 adds to them
+(:data:`POLICIES`), one reader of the ``data`` JSON of a model zip, one model loader and one way to
+freeze ``VecNormalize`` statistics for acting.
 """
 
 import copy
@@ -9,6 +10,7 @@ import importlib
 import json
 import os
 import pickle
+import re
 import zipfile
 from typing import Any, Dict, Optional, Type, Union
 
@@ -16,18 +18,31 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo.utils.env import ParallelEnv
 from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.vec_env import VecNormalize
+
+from edrd_sb3.sb3.central_state import local_observation_space
 
 AlgoLike = Union[str, Type[BaseAlgorithm]]
 PathLike = Union[str, "os.PathLike[str]"]
 
 # Canonical name -> "module:class" (imported on first use: sb3-contrib only when asked for).
+# mappo / rmappo are PPO / RecurrentPPO with a centralised critic: their zoo files set the policy
+# (POLICIES) and `central_state: true` (the CentralStateVecEnv observation).
 ALGORITHMS: Dict[str, str] = {
     "ppo": "stable_baselines3:PPO",
     "recurrent_ppo": "sb3_contrib:RecurrentPPO",
     "a2c": "stable_baselines3:A2C",
+    "mappo": "stable_baselines3:PPO",
+    "rmappo": "sb3_contrib:RecurrentPPO",
 }
 ALIASES: Dict[str, str] = {"ppo_lstm": "recurrent_ppo"}
+# Policies by the name a zoo file or -params gives (an allow-list: nothing else is imported).
+POLICIES: Dict[str, str] = {
+    "CentralCriticPolicy": "edrd_sb3.sb3.central_critic:CentralCriticPolicy",
+    "RecurrentCentralCriticPolicy": "edrd_sb3.sb3.central_critic:RecurrentCentralCriticPolicy",
+}
+RECURRENT_POLICIES = ("RecurrentCentralCriticPolicy",)
 
 
 def _squash(name: str) -> str:
@@ -63,6 +78,37 @@ def algo_class(name: str) -> Type[BaseAlgorithm]:
         package = module_name.replace("_", "-")
         raise ImportError(f"{class_name} needs {package}: pip install {package}") from err
     return getattr(module, class_name)
+
+
+def _import(target: str) -> Any:
+    module_name, _, class_name = target.partition(":")
+    return getattr(importlib.import_module(module_name), class_name)
+
+
+def policy_class(name: str, algo: str) -> Union[str, Type[BasePolicy]]:
+    """
+    The policy to build ``algo`` with: a stock alias of the algorithm (``"MlpPolicy"``,
+    ``"MlpLstmPolicy"``, ...) as it is, a name of :data:`POLICIES` as its class.
+
+    :param name: the ``policy`` of a zoo entry
+    :param algo: an algorithm name or alias (see :func:`canonical_algo`)
+    :raises ValueError: for an unknown name or one the algorithm cannot use, listing the valid ones
+    """
+    cls = algo_class(algo)
+    aliases = dict(getattr(cls, "policy_aliases", {}))
+    if name in aliases:
+        return name
+    recurrent_algo = "MlpLstmPolicy" in aliases
+    usable = [key for key in POLICIES if (key in RECURRENT_POLICIES) == recurrent_algo]
+    if name not in usable:
+        raise ValueError(f"Unknown policy {name!r} for {cls.__name__}; choose one of {list(aliases) + usable}.")
+    return _import(POLICIES[name])
+
+
+def is_central_critic(policy: Union[str, type, None]) -> bool:
+    """Whether ``policy`` (a name or a class) is one of the centralised-critic policies of :data:`POLICIES`."""
+    name = policy if isinstance(policy, str) else getattr(policy, "__name__", None)
+    return name in POLICIES
 
 
 def _resolve_path(path: PathLike) -> str:
@@ -111,7 +157,8 @@ def detect_algo(path: PathLike) -> Type[BaseAlgorithm]:
     """
     data = read_model_data(path)
     policy_module = str(data.get("policy_class", {}).get("__module__", ""))
-    if "recurrent" in policy_module:
+    init = re.match(r"<function (\w+)\.__init__", str(data.get("policy_class", {}).get("__init__", "")))
+    if "recurrent" in policy_module or (init is not None and init.group(1) in RECURRENT_POLICIES):
         return algo_class("recurrent_ppo")
     if "clip_range" in data:
         return algo_class("ppo")
@@ -189,12 +236,12 @@ def check_team_spaces(model: BaseAlgorithm, env: ParallelEnv) -> None:
     """
     Check that every agent of ``env`` has the model's observation and action spaces.
 
-    :param model: the SB3 model
+    :param model: the SB3 model (a centralised-critic model acts on the local part of its observation)
     :param env: the PettingZoo ParallelEnv (padded when its agents differ)
     """
     for agent in env.possible_agents:
         for kind, model_space, env_space in (
-            ("observation", model.observation_space, env.observation_space(agent)),
+            ("observation", local_observation_space(model.observation_space), env.observation_space(agent)),
             ("action", model.action_space, env.action_space(agent)),
         ):
             if not _same_space(model_space, env_space):

@@ -10,6 +10,7 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.experts.base import Actions, Expert, Observations
+from edrd_sb3.sb3.central_state import pad_local_obs
 from edrd_sb3.sb3.internals import is_recurrent, lstm_state_shape
 from edrd_sb3.sb3.policies import AlgoLike, PathLike, check_team_spaces, load_model, load_vecnormalize
 
@@ -19,7 +20,9 @@ class SB3PolicyExpert(Expert):
     A saved SB3 policy acting for every agent of a parameter-shared team: the agents' observations
     are stacked in ``possible_agents`` order into one batch for ``model.predict`` and the actions
     split back per agent. Recurrent policies (sb3-contrib ``RecurrentPPO``) keep one LSTM state per
-    agent, cleared at every :meth:`reset`.
+    agent, cleared at every :meth:`reset`. A centralised-critic model (MAPPO) acts on the agents' own
+    observations: they are padded with zeros to its observation size (its actor reads only the local
+    part), then normalised with its statistics.
 
     :param model_or_path: a loaded SB3 model or the path of its saved ``.zip``
     :param deterministic: take the policy's most likely action instead of sampling
@@ -96,7 +99,7 @@ class SB3PolicyExpert(Expert):
         present = [agent for agent in self.agents if agent in observations]
         if not present:
             return {}
-        obs = np.stack([np.asarray(observations[agent]) for agent in present])
+        obs = pad_local_obs(np.stack([np.asarray(observations[agent]) for agent in present]), self.model.observation_space)
         if self.vecnormalize is not None:
             obs = self.vecnormalize.normalize_obs(obs)
         if self.recurrent:
