@@ -225,7 +225,7 @@ def make_render_env(env_name: str, env_kwargs: Dict[str, Any]) -> Any:
 def make_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m edrd_sb3.evaluate", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--algo", required=True, help="algorithm of the run: ppo, a2c, recurrent_ppo (alias ppo_lstm)")
+    parser.add_argument("--algo", required=True, help="algorithm of the run: ppo, a2c, recurrent_ppo (alias ppo_lstm), mappo, rmappo")
     parser.add_argument(
         "--env", required=True,
         help="the env the run was trained on: registry name (spread), import path (my_pkg.my_module:make_env) or the "

@@ -34,7 +34,7 @@ def make_parser() -> argparse.ArgumentParser:
             f"{TRACEBACK_VARIABLE}=1 shows tracebacks."
         ),
     )
-    parser.add_argument("--algo", default=None, help="ppo, recurrent_ppo (alias ppo_lstm) or a2c (default: ppo)")
+    parser.add_argument("--algo", default=None, help="ppo, recurrent_ppo (alias ppo_lstm), a2c, mappo or rmappo (PPO / RecurrentPPO with a centralised critic; default: ppo)")
     parser.add_argument(
         "--env", default=None, help=f"registered env name ({', '.join(list_envs())}) or your factory, my_pkg.my_module:make_env"
     )

@@ -8,7 +8,7 @@ from stable_baselines3.common.utils import LinearSchedule
 from edrd_sb3.zoo import hyperparams as hp
 
 
-@pytest.mark.parametrize("algo", ["ppo", "recurrent_ppo", "a2c"])
+@pytest.mark.parametrize("algo", ["ppo", "recurrent_ppo", "a2c", "mappo", "rmappo"])
 @pytest.mark.parametrize("env", ["spread", "communication"])
 def test_zoo_entries_resolve_for_every_algo_and_env(algo, env):
     params = hp.load_hyperparams(algo, env)

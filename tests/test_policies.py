@@ -18,7 +18,7 @@ def test_every_spelling_of_an_algorithm_has_one_canonical_name():
         assert policies.canonical_algo(name) == "recurrent_ppo"
     assert policies.algo_class("PPO") is PPO and policies.algo_class("a2c") is A2C
     assert policies.algo_class("ppo_lstm") is RecurrentPPO
-    with pytest.raises(ValueError, match=r"Unknown algo 'dqn'; choose one of \['ppo', 'recurrent_ppo', 'a2c', 'ppo_lstm'\]"):
+    with pytest.raises(ValueError, match=r"Unknown algo 'dqn'; choose one of \['ppo', 'recurrent_ppo', 'a2c', 'mappo', 'rmappo', 'ppo_lstm'\]"):
         policies.canonical_algo("dqn")
     with pytest.raises(hp.HyperparameterError, match="choose one of"):
         hp.algo_class("dqn")

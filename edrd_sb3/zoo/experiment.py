@@ -30,6 +30,7 @@ from edrd_sb3.data.recorder import collect_demonstrations
 from edrd_sb3.envs.registry import env_folder_name, get_env_spec, import_env_modules, list_envs
 from edrd_sb3.sb3.behavior_cloning import BCResult, CriticWarmupCallback, behavior_clone
 from edrd_sb3.sb3.callbacks import EDRDCallback
+from edrd_sb3.sb3.central_state import CentralStateVecEnv
 from edrd_sb3.sb3.internals import check_dependency_internals
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper, build_reward_model, uses_discriminator
@@ -256,9 +257,11 @@ class ExperimentManager:
         )
 
     def _make_training_env(self) -> VecEnv:
-        """make_vec_env -> EDRDRewardWrapper -> VecNormalize (restored when continuing a run)."""
+        """make_vec_env -> EDRDRewardWrapper (-> CentralStateVecEnv with ``central_state``) -> VecNormalize
+        (restored when continuing a run)."""
         args, hyperparams = self.args, self.hyperparams
         wrapper_kwargs, model_kwargs, _ = hp.split_edrd(hyperparams)
+        central_state = bool(hyperparams["central_state"])
         with explained(
             f"cannot build env {args.env!r} with env kwargs {self.env_kwargs}",
             f"check --env-kwargs against the env's defaults {get_env_spec(args.env).default_kwargs}",
@@ -271,6 +274,7 @@ class ExperimentManager:
                 num_cpus=args.num_cpus,
                 agent_types=args.agent_types,
                 team_reduction=wrapper_kwargs["team_reduction"],
+                state_info=central_state,
             )
             venv.reset()  # some envs check their arguments only here
         if uses_discriminator(wrapper_kwargs["mode"], wrapper_kwargs["bonus_coef"]):
@@ -281,14 +285,15 @@ class ExperimentManager:
         self.wrapper = EDRDRewardWrapper(
             venv, layout=layout, reward_model=self.reward_model, verbose=args.verbose, **wrapper_kwargs
         )
+        observed: VecEnv = CentralStateVecEnv(self.wrapper, layout) if central_state else self.wrapper
         norm_kwargs = hp.normalize_kwargs(hyperparams)
         if norm_kwargs is None:
-            return self.wrapper
+            return observed
         if self.resume is not None and self.resume.snapshot.vecnormalize is not None:
-            vec_normalize = VecNormalize.load(self.resume.snapshot.vecnormalize, self.wrapper)
+            vec_normalize = VecNormalize.load(self.resume.snapshot.vecnormalize, observed)
             vec_normalize.training = True
             return vec_normalize
-        return VecNormalize(self.wrapper, **norm_kwargs)
+        return VecNormalize(observed, **norm_kwargs)
 
     def _make_model(self) -> BaseAlgorithm:
         args, hyperparams = self.args, self.hyperparams
@@ -299,7 +304,7 @@ class ExperimentManager:
             model.set_random_seed(args.seed + model.num_timesteps)
             return model
         kwargs = hp.algo_kwargs(args.algo, hyperparams)
-        return algo(hyperparams.get("policy", "MlpPolicy"), self.venv, seed=args.seed, **kwargs, **common)
+        return algo(hp.policy(args.algo, hyperparams), self.venv, seed=args.seed, **kwargs, **common)
 
     def _write_run_files(self) -> None:
         """``command.txt``, ``args.yml`` and ``config.yml``, atomically. A continued run records the run

@@ -33,6 +33,7 @@ from edrd_sb3.zoo.parsing import parse_key_values, parse_literal, read_yaml_mapp
 # Keys of a zoo entry that are not constructor arguments of the algorithm.
 ZOO_KEYS = (
     "n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "n_demos", "bc_epochs", "vf_warmup_steps", "bc", "edrd",
+    "central_state",
 )
 # The ``edrd:`` block: reward mode and decomposition (EDRDRewardWrapper), discriminator network
 # (DiscriminatorSet) and its buffer (EDRDRewardModel), and its training schedule (EDRDCallback).
@@ -55,8 +56,10 @@ EDRD_DEFAULTS: Dict[str, Any] = {
 }
 # The ``bc:`` block: behaviour-cloning warm start (defaults of edrd_sb3.sb3.behavior_cloning.behavior_clone).
 BC_DEFAULTS: Dict[str, Any] = _defaults(behavior_clone, ("batch_size", "learning_rate", "val_fraction"))
-# Zoo-only keys that an entry may leave out: no warm start, no critic-only warm-up.
-ZOO_KEY_DEFAULTS: Dict[str, Any] = {"bc_epochs": 0, "vf_warmup_steps": 0}
+# Zoo-only keys that an entry may leave out: no warm start, no critic-only warm-up, local observations
+# only (central_state: true appends the team's global state for a centralised critic, see
+# edrd_sb3/sb3/central_state.py; the mappo/rmappo zoo files set it with their policy).
+ZOO_KEY_DEFAULTS: Dict[str, Any] = {"bc_epochs": 0, "vf_warmup_steps": 0, "central_state": False}
 NORMALIZE_KEYS = ("norm_obs", "norm_reward", "clip_obs", "clip_reward", "gamma", "epsilon")
 # Constructor arguments set by train.py itself, never from the zoo.
 RESERVED_ALGO_ARGS = ("self", "policy", "env", "verbose", "seed", "device", "tensorboard_log", "_init_setup_model")
@@ -196,7 +199,7 @@ def load_hyperparams(
     """
     The resolved (still YAML-serialisable) hyperparameters of ``algo`` on ``env``.
 
-    :param algo: ``ppo``, ``recurrent_ppo`` (``ppo_lstm``) or ``a2c``
+    :param algo: ``ppo``, ``recurrent_ppo`` (``ppo_lstm``), ``a2c``, ``mappo`` or ``rmappo``
     :param env: registry name of the env (selects the zoo entry; ``default`` fills the gaps)
     :param conf_file: a YAML file keyed by env name like the zoo, or a flat mapping
     :param overrides: parsed ``-params`` (see :func:`parse_overrides`)
@@ -258,6 +261,22 @@ def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
     elif not isinstance(normalize, bool):
         raise HyperparameterError(f"`normalize` must be true/false or a mapping of VecNormalize arguments, got {normalize!r}.")
     policy_kwargs(hyperparams)  # resolves class names: fails now rather than at model creation
+    policy = hyperparams.get("policy", "MlpPolicy")
+    if not isinstance(policy, str):
+        raise HyperparameterError(f"`policy` must be a policy name such as MlpPolicy, got {policy!r}.")
+    try:
+        policies.policy_class(policy, algo)
+    except ValueError as err:
+        raise HyperparameterError(str(err)) from None
+    central = hyperparams.get("central_state", False)
+    if not isinstance(central, bool):
+        raise HyperparameterError(f"`central_state` must be true or false, got {central!r}.")
+    if central != policies.is_central_critic(policy):
+        raise HyperparameterError(
+            f"`central_state: {str(central).lower()}` with `policy: {policy}`: a centralised-critic policy "
+            f"({', '.join(policies.POLICIES)}) needs `central_state: true` and only it can use one "
+            "(--algo mappo / rmappo set both)."
+        )
     for key, value in hyperparams.items():
         if key in ZOO_KEYS or not isinstance(value, str):
             continue
@@ -306,6 +325,15 @@ def _named_class(key: str, value: Any, allowed: Mapping[str, type]) -> type:
     if name not in allowed:
         raise HyperparameterError(f"`{key}` must be one of {sorted(allowed)} (by name), got {value!r}.")
     return allowed[name]
+
+
+def policy(algo: str, hyperparams: Mapping[str, Any]) -> Any:
+    """The ``policy`` to build ``algo`` with: a stock name, or a class from the allow-list
+    (:data:`edrd_sb3.sb3.policies.POLICIES`)."""
+    try:
+        return policies.policy_class(hyperparams.get("policy", "MlpPolicy"), algo)
+    except ValueError as err:
+        raise HyperparameterError(str(err)) from None
 
 
 def algo_kwargs(algo: str, hyperparams: Mapping[str, Any]) -> Dict[str, Any]:

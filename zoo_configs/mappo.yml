@@ -1,0 +1,56 @@
+# MAPPO: PPO with a centralised critic (CentralCriticPolicy, edrd_sb3/sb3/central_critic.py). Each slot
+# observes [own obs | team's global state | one-hot agent index] (central_state: true, the env's state()
+# where it has one, else the team's observations); the actor reads only its own observation, the
+# critic the state and the index. Otherwise ppo.yml's values, so MAPPO vs IPPO changes only the critic;
+# an `edrd:` block works as in ppo.yml (the discriminator, demos, BC, experts and evaluation see the
+# agent's own observation only: the same demos.npz serves both).
+# Where SB3 differs from the paper's MAPPO: value loss is MSE (paper: Huber, delta 10), and rewards are
+# normalised by VecNormalize, not by a value normaliser (PopArt); no clip_range_vf here (rmappo.yml has it).
+default:
+  policy: CentralCriticPolicy
+  central_state: true
+  n_envs: 16
+  n_timesteps: 1000000
+  n_steps: 128
+  batch_size: 1536
+  n_epochs: 10
+  learning_rate: 3.0e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.01
+  vf_coef: 0.5
+  max_grad_norm: 10.0
+  normalize: {norm_obs: true, norm_reward: true}
+  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, ortho_init: true}
+  n_demos: 1000
+
+spread:
+  n_timesteps: 5000000
+
+communication:
+  n_timesteps: 5000000
+
+# Formation grid world: as ppo.yml (no env state(): the critic sees the team's 3 observations).
+formation-32-0.05: &formation32
+  n_envs: 8
+  n_timesteps: 2000000
+  n_steps: 48
+  batch_size: 384
+  n_demos: 64
+
+formation-32-0.15: *formation32
+
+formation-64-0.15:
+  n_envs: 8
+  n_timesteps: 5000000
+  n_steps: 96
+  batch_size: 768
+  n_demos: 128
+
+formation-128-0.15:
+  n_envs: 8
+  n_timesteps: 10000000
+  n_steps: 192
+  batch_size: 1536
+  n_demos: 256

@@ -1,0 +1,55 @@
+# Recurrent MAPPO (the paper's MAPPO-GRU, appendix Tables 4-6): RecurrentPPO with a centralised critic
+# (RecurrentCentralCriticPolicy: the actor LSTM reads the agent's own observation, a critic LSTM of its
+# own the team's global state and the agent index; central_state: true as in mappo.yml). One recurrent
+# layer of 64 (sb3-contrib has LSTMs, not GRUs) and 2 fc layers of 64 after it, value clipping 0.2;
+# otherwise recurrent_ppo.yml's values. Where SB3 differs from the paper: MSE value loss (paper: Huber,
+# delta 10) and VecNormalize reward normalisation instead of a value normaliser (PopArt).
+default:
+  policy: RecurrentCentralCriticPolicy
+  central_state: true
+  n_envs: 16
+  n_timesteps: 1000000
+  n_steps: 128
+  batch_size: 1536
+  n_epochs: 10
+  learning_rate: 3.0e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  clip_range_vf: 0.2       # paper Table 4: clipped value loss, 0.2
+  ent_coef: 0.01
+  vf_coef: 0.5
+  max_grad_norm: 10.0
+  normalize: {norm_obs: true, norm_reward: true}
+  policy_kwargs: {net_arch: [64, 64], lstm_hidden_size: 64, n_lstm_layers: 1, activation_fn: tanh, enable_critic_lstm: true}
+  n_demos: 1000
+
+spread:
+  n_timesteps: 2000000
+
+communication:
+  n_timesteps: 2000000
+
+# Formation grid world: ppo.yml's rollout lengths and demo counts (recurrent_ppo.yml has no entry).
+formation-32-0.05: &formation32
+  n_envs: 8
+  n_timesteps: 2000000
+  n_steps: 48
+  batch_size: 384
+  n_demos: 64
+
+formation-32-0.15: *formation32
+
+formation-64-0.15:
+  n_envs: 8
+  n_timesteps: 5000000
+  n_steps: 96
+  batch_size: 768
+  n_demos: 128
+
+formation-128-0.15:
+  n_envs: 8
+  n_timesteps: 10000000
+  n_steps: 192
+  batch_size: 1536
+  n_demos: 256
