@@ -16,6 +16,7 @@ import torch as th
 EXPECTED_INTERNALS: Tuple[Tuple[str, str, str, Tuple[str, ...]], ...] = (
     ("supersuit.vector", "ProcConcatVec", "__init__", ("pipes", "idx_starts", "observations_buffers")),
     ("supersuit.vector", "ProcConcatVec", "_receive_info", ()),
+    ("supersuit.vector.multiproc_vec", "ProcConcatVec", "step_wait", ("decompress_info", "idx_starts")),
     ("supersuit.vector", "ConcatVecEnv", "__init__", ("vec_envs",)),
     ("supersuit.vector", "MarkovVectorEnv", "__init__", ("par_env",)),
     ("supersuit.vector.sb3_vector_wrapper", "SB3VecEnvWrapper", "__init__", ("venv",)),
@@ -112,7 +113,8 @@ def reset_subprocess_copies(
 
     :param venv: SuperSuit's subprocess vec env (see :func:`is_subprocess_vec`)
     :param worker_seeds: one seed per worker
-    :return: the observations of every slot and the infos, as ``venv.reset`` returns them
+    :return: the observations of every slot and the infos, as ``venv.reset`` returns them (per worker,
+        see :func:`slot_infos`)
     """
     pipes = _attr(venv, "pipes")
     if len(worker_seeds) != len(pipes):
@@ -121,6 +123,19 @@ def reset_subprocess_copies(
         pipe.send(("reset", (seed, None)))
     infos = _attr(venv, "_receive_info")()
     return np.array(_attr(venv, "observations_buffers"), copy=True), copy.deepcopy(infos)
+
+
+def slot_infos(venv: Any, worker_infos: List[Any]) -> List[Dict[str, Any]]:
+    """
+    One info per slot from the infos a reset of SuperSuit's subprocess vec env returns (per worker,
+    its non-empty infos as ``(slot in worker, info)`` pairs; its ``step_wait`` spreads them out the same way).
+
+    :param venv: SuperSuit's subprocess vec env (see :func:`is_subprocess_vec`)
+    :param worker_infos: the infos of ``venv.reset`` or :func:`reset_subprocess_copies`
+    """
+    from supersuit.vector.multiproc_vec import decompress_info
+
+    return [dict(info) for info in decompress_info(venv.num_envs, _attr(venv, "idx_starts"), worker_infos)]
 
 
 def supersuit_vector_env(venv: Any) -> Any:

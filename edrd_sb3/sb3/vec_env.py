@@ -24,6 +24,7 @@ from edrd_sb3.sb3.internals import (
     in_process_parallel_envs,
     is_subprocess_vec,
     reset_subprocess_copies,
+    slot_infos,
     supersuit_vector_env,
     worker_first_slots,
 )
@@ -93,11 +94,14 @@ class PettingZooVecEnv(VecEnv):
 
     def reset(self) -> VecEnvObs:
         seed, self._team_seed = self._team_seed, None
-        if seed is not None and is_subprocess_vec(self.venv):
+        if is_subprocess_vec(self.venv):
             # SuperSuit seeds worker i with seed + i and its copies j with seed + i + j, so copies of
-            # different workers collide. Send each worker the seed of its first copy instead.
-            seeds = [seed + start // self.layout.n_agents for start in worker_first_slots(self.venv)]
+            # different workers collide. Send each worker the seed of its first copy instead (and get
+            # one info per slot, which SuperSuit's reset does not give).
+            starts = worker_first_slots(self.venv)
+            seeds = [None if seed is None else seed + start // self.layout.n_agents for start in starts]
             obs, infos = reset_subprocess_copies(self.venv, seeds)
+            infos = slot_infos(self.venv, infos)
         else:
             obs, infos = self.venv.reset(seed=seed)
         self.reset_infos = list(infos)
