@@ -1,10 +1,15 @@
-"""Training throughput with EDRD vs plain team reward, same pipeline, same process, interleaved.
+"""Training throughput with EDRD vs plain team reward (or MAPPO vs IPPO), same process, interleaved.
 
     python benchmarks/throughput.py --algo ppo
     python benchmarks/throughput.py --algo recurrent_ppo
+    python benchmarks/throughput.py --algo mappo      # ppo vs mappo, both on the EDRD reward (--mode)
+    python benchmarks/throughput.py --algo rmappo     # recurrent_ppo vs rmappo
 
 Both models see the same VecEnv chain (make_vec_env -> EDRDRewardWrapper -> algo); the baseline
-uses ``mode="team"`` (the wrapper passes rewards through, the callback trains nothing). Chunks of
+uses ``mode="team"`` (the wrapper passes rewards through, the callback trains nothing). With
+``--algo mappo`` / ``rmappo`` the two models are the IPPO algorithm and its centralised-critic
+version (make_vec_env(state_info=True) -> EDRDRewardWrapper -> CentralStateVecEnv), both with
+``--mode``. Chunks of
 ``--chunk`` timesteps alternate between the two models so machine noise hits both alike; the
 ratio of median steps/s is what to read (absolute numbers drift on shared machines).
 
@@ -20,17 +25,24 @@ import torch as th
 from sb3_contrib import RecurrentPPO
 from stable_baselines3 import PPO
 
-from edrd_sb3 import EDRDCallback, EDRDRewardWrapper, collect_demonstrations, make_vec_env
+from edrd_sb3 import CentralStateVecEnv, EDRDCallback, EDRDRewardWrapper, collect_demonstrations, make_vec_env
+from edrd_sb3.sb3.central_critic import CentralCriticPolicy, RecurrentCentralCriticPolicy
+
+IPPO_OF = {"mappo": "ppo", "rmappo": "recurrent_ppo"}
 
 
 def build(mode: str, algo: str, n_envs: int, n_steps: int, demos, seed: int):
-    venv, _ = make_vec_env("spread", n_envs=n_envs, seed=seed)
+    central = algo in IPPO_OF
+    venv, _ = make_vec_env("spread", n_envs=n_envs, seed=seed, state_info=central)
     venv = EDRDRewardWrapper(venv, demos, mode=mode)
-    if algo == "ppo":
-        model = PPO("MlpPolicy", venv, n_steps=n_steps, batch_size=n_steps * venv.num_envs // 4, seed=seed)
+    if central:
+        venv = CentralStateVecEnv(venv)
+    batch_size = n_steps * venv.num_envs // 4
+    if algo in ("ppo", "mappo"):
+        model = PPO(CentralCriticPolicy if central else "MlpPolicy", venv, n_steps=n_steps, batch_size=batch_size, seed=seed)
     else:
         model = RecurrentPPO(
-            "MlpLstmPolicy", venv, n_steps=n_steps, batch_size=n_steps * venv.num_envs // 4,
+            RecurrentCentralCriticPolicy if central else "MlpLstmPolicy", venv, n_steps=n_steps, batch_size=batch_size,
             policy_kwargs=dict(lstm_hidden_size=64), seed=seed,
         )
     return model, EDRDCallback()
@@ -38,7 +50,8 @@ def build(mode: str, algo: str, n_envs: int, n_steps: int, demos, seed: int):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--algo", choices=["ppo", "recurrent_ppo"], default="ppo")
+    parser.add_argument("--algo", choices=["ppo", "recurrent_ppo", "mappo", "rmappo"], default="ppo")
+    parser.add_argument("--mode", default="edrd", help="reward mode of both models with --algo mappo / rmappo")
     parser.add_argument("--n-envs", type=int, default=16, help="env copies (slots = 3 x n_envs)")
     parser.add_argument("--n-steps", type=int, default=128)
     parser.add_argument("--chunks", type=int, default=6, help="timed chunks per mode")
@@ -49,7 +62,11 @@ def main() -> None:
     th.set_num_threads(args.threads)
 
     demos = collect_demonstrations("spread", 1000, seed=args.seed, progress=False)
-    models = {mode: build(mode, args.algo, args.n_envs, args.n_steps, demos, args.seed) for mode in ("team", "edrd")}
+    if args.algo in IPPO_OF:  # IPPO vs MAPPO on the same reward
+        arms = {IPPO_OF[args.algo]: (args.mode, IPPO_OF[args.algo]), args.algo: (args.mode, args.algo)}
+    else:
+        arms = {mode: (mode, args.algo) for mode in ("team", "edrd")}
+    models = {name: build(mode, algo, args.n_envs, args.n_steps, demos, args.seed) for name, (mode, algo) in arms.items()}
     chunk = args.rollouts_per_chunk * args.n_steps * args.n_envs * 3
     for model, callback in models.values():  # warm-up (first rollout, lazy initialisation)
         model.learn(args.n_steps * args.n_envs * 3, callback=callback)
@@ -59,13 +76,13 @@ def main() -> None:
             start = time.perf_counter()
             model.learn(chunk, callback=callback, reset_num_timesteps=False)
             rates[mode].append(chunk / (time.perf_counter() - start))
-    team, edrd = np.median(rates["team"]), np.median(rates["edrd"])
+    base, other = (np.median(rates[name]) for name in arms)
     print(f"command: python {' '.join(sys.argv)}")
     print(f"algo={args.algo} env=spread slots={args.n_envs * 3} n_steps={args.n_steps} chunk={chunk} steps x {args.chunks} "
           f"chunks per mode, torch threads={args.threads}")
     for mode in models:
-        print(f"  {mode:>4}: median {np.median(rates[mode]):8.0f} steps/s  (chunks: {', '.join(f'{r:.0f}' for r in rates[mode])})")
-    print(f"  ratio edrd/team = {edrd / team:.3f}")
+        print(f"  {mode:>13}: median {np.median(rates[mode]):8.0f} steps/s  (chunks: {', '.join(f'{r:.0f}' for r in rates[mode])})")
+    print(f"  ratio {'/'.join(reversed(list(arms)))} = {other / base:.3f}")
 
 
 if __name__ == "__main__":
