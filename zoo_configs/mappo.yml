@@ -41,16 +41,39 @@ formation-32-0.05: &formation32
 
 formation-32-0.15: *formation32
 
-formation-64-0.15:
+formation-64-0.05: &formation64
   n_envs: 8
   n_timesteps: 5000000
   n_steps: 96
   batch_size: 768
   n_demos: 128
 
-formation-128-0.15:
+formation-64-0.15: *formation64
+
+formation-128-0.05: &formation128
   n_envs: 8
   n_timesteps: 10000000
   n_steps: 192
   batch_size: 1536
   n_demos: 256
+
+formation-128-0.15: *formation128
+
+# 256 and 512: budgets not measured here (benchmarks/grids/formation_large.yml is meant for a cluster).
+formation-256-0.05: &formation256
+  n_envs: 8
+  n_timesteps: 20000000
+  n_steps: 384
+  batch_size: 3072
+  n_demos: 512
+
+formation-256-0.15: *formation256
+
+formation-512-0.05: &formation512
+  n_envs: 8
+  n_timesteps: 40000000
+  n_steps: 768
+  batch_size: 6144
+  n_demos: 1024
+
+formation-512-0.15: *formation512

@@ -1,10 +1,10 @@
 # Paper Fig. 7: robustness to the reward design on 64x64, density 0.15. R0 dense progress, R1 dense +
-# formation penalty, R2 sparse, R3 sparse + formation penalty (the env's reward_preset), EDRD vs the
-# team reward, 3 seeds; `report` tabulates success and formation loss per preset (one variant each).
+# formation penalty, R2 sparse, R3 sparse + formation penalty (the env's reward_preset), EDRD vs MAPPO
+# (both with the centralised critic), 3 seeds; `report` tabulates success and formation loss per preset (one variant each).
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_fig7.yml -o bench/formation_fig7 --jobs 2
 #   python -m edrd_sb3.benchmark report bench/formation_fig7
 envs: [formation-64-0.15]
-algos: [ppo]
+algos: [mappo]
 rewards: [edrd, team]
 seeds: [0, 1, 2]
 train_args: [--verbose, "0", --save-freq, "500000"]

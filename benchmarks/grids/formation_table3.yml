@@ -1,13 +1,13 @@
 # Paper Table 3 on 32, 64 and 128 (both densities): EDRD and IPPO (the team reward), 3 seeds each, the
 # zoo budgets, final model scored on 100 held-out maps (the formation envs evaluate on map_pool=eval).
-# MAPPO joins as `algos: [ppo, mappo]` once the centralised critic exists (issue: MAPPO).
+# ppo + team is the paper's IPPO, mappo + team its MAPPO, mappo + edrd its EDRD (built on MAPPO).
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_table3.yml -o bench/formation_table3 --jobs 2
 #   python -m edrd_sb3.benchmark report bench/formation_table3
 # The paper's own numbers (EDRD "Ours", IPPO, MAPPO; success as a fraction, makespan in steps) are
 # printed beside ours by `report`. Metric names are those of the env's info: success, makespan,
 # formation_loss, mean_step_reward.
 envs: [formation-32-0.05, formation-32-0.15, formation-64-0.05, formation-64-0.15, formation-128-0.05, formation-128-0.15]
-algos: [ppo]
+algos: [ppo, mappo]
 rewards: [edrd, team]
 seeds: [0, 1, 2]
 train_args: [--verbose, "0", --save-freq, "500000"]
