@@ -243,8 +243,8 @@ def test_report_prints_env_metrics_and_the_grids_published_numbers(tmp_path):
         bm.grid_from_dict({"envs": ["spread"], "reference": {"values": {"spread": {"MAPPO": {"success": "90%"}}}}})
 
 
-@pytest.mark.parametrize("name, cells", [("formation_table3", 72), ("formation_large", 48), ("formation_fig7", 24)])
-def test_formation_grids_load_with_the_papers_numbers(name, cells):
+@pytest.mark.parametrize("name, cells", [("formation_table3", 72), ("formation_large", 48), ("formation_fig7", 24), ("spread_mappo", 20), ("recurrent_mappo", 24)])
+def test_shipped_grids_load_with_zoo_entries_and_the_papers_numbers(name, cells):
     from edrd_sb3.envs.registry import get_env_spec
     from edrd_sb3.zoo import hyperparams as hp
 
@@ -253,6 +253,8 @@ def test_formation_grids_load_with_the_papers_numbers(name, cells):
     for env in grid.envs:
         get_env_spec(env)
         for algo in grid.algos:  # every env has a zoo entry (n_steps 1.5 x size, Table 1 demos)
-            assert hp.load_hyperparams(algo, env)["n_steps"] == int(1.5 * int(env.split("-")[1]))
+            hyperparams = hp.load_hyperparams(algo, env)
+            if env.startswith("formation"):
+                assert hyperparams["n_steps"] == int(1.5 * int(env.split("-")[1]))
     if grid.reference:
         assert set(grid.reference["values"]) <= set(grid.envs)
