@@ -289,3 +289,24 @@ def test_train_scores_its_final_model_on_held_out_maps(tmp_path):
          "--eval-freq", "0", "--final-eval-episodes", "1", "-params", "n_envs:1", "n_steps:32", "batch_size:32", "n_epochs:1"]
     )
     assert summary["final_eval_env_kwargs"] == {"map_pool": "eval"}
+
+
+def test_final_infos_say_how_close_an_unfinished_team_got():
+    from edrd_sb3.data.recorder import run_episode
+    from edrd_sb3.experts.formation_planner import FormationExpert
+
+    env = FormationEnv(map_size=32, obstacle_density=0.05)
+    solved = run_episode(env, FormationExpert(env), seed=3)["infos"]
+    first = env.possible_agents[0]
+    assert solved[first]["success"] == 1.0 and solved[first]["agents_on_goal"] == 3.0
+    assert solved[first]["mean_goal_distance"] == 0.0
+
+    class Stay:  # never moves: the episode runs to the time limit far from the goal
+        def reset(self, env, observations, seed=None):
+            pass
+
+        def act(self, observations):
+            return {a: 0 for a in observations}
+
+    stuck = run_episode(FormationEnv(map_size=32, obstacle_density=0.05, max_steps=5), Stay(), seed=3)["infos"][first]
+    assert stuck["success"] == 0.0 and stuck["agents_on_goal"] == 0.0 and stuck["mean_goal_distance"] > 10

@@ -114,7 +114,9 @@ class FormationEnv(ParallelEnv):
 
     At the end of an episode every agent's ``info`` holds the paper's Table 3 metrics: ``makespan``
     (steps taken), ``formation_loss`` (mean ``L_t`` over the steps), ``success`` (1.0 when the team
-    reached the goal), ``mean_step_reward`` (team return / steps), and ``collision`` (1.0 or 0.0).
+    reached the goal), ``mean_step_reward`` (team return / steps), and ``collision`` (1.0 or 0.0);
+    for diagnosing unfinished episodes also ``agents_on_goal`` (0..n_agents at the end) and
+    ``mean_goal_distance`` (the agents' mean BFS distance to their goal cells at the end).
 
     Maps: ``n_maps`` solvable maps per pool, drawn lazily and deterministically from ``seed``; the
     ``"eval"`` pool is disjoint from the ``"train"`` pool. Each ``reset`` picks a map of the pool at
@@ -459,6 +461,10 @@ class FormationEnv(ParallelEnv):
             "success": float(self._t > 0 and self.last_collision is None and self._pos == self._goal_list),
             "mean_step_reward": self._return / steps,
             "collision": float(self.last_collision is not None),
+            # diagnostics of unfinished episodes: how many agents stand on their own goal cell, and
+            # the team's mean BFS distance to the goals (0 at success)
+            "agents_on_goal": float(sum(p == g for p, g in zip(self._pos, self._goal_list))),
+            "mean_goal_distance": float(np.mean(self._goal_dist)),
         }
 
     def render(self) -> Optional[np.ndarray]:
