@@ -310,3 +310,16 @@ def test_final_infos_say_how_close_an_unfinished_team_got():
 
     stuck = run_episode(FormationEnv(map_size=32, obstacle_density=0.05, max_steps=5), Stay(), seed=3)["infos"][first]
     assert stuck["success"] == 0.0 and stuck["agents_on_goal"] == 0.0 and stuck["mean_goal_distance"] > 10
+
+
+def test_park_on_goal_keeps_an_arrived_agent_in_place():
+    def first_agent_after(park, action):
+        env = FormationEnv(map_size=32, obstacle_density=0.05, park_on_goal=park)
+        env.reset(seed=0)
+        env._pos = [env._goal_list[0]] + list(env._pos[1:])  # agent 0 has arrived
+        env.step({a: action if i == 0 else 0 for i, a in enumerate(env.possible_agents)})
+        return env._pos[0], env._goal_list[0]
+
+    moving = [a for a in range(1, 5) if first_agent_after(False, a)[0] != first_agent_after(False, a)[1]]
+    assert moving, "some move must take agent 0 off its goal without parking"
+    assert all(first_agent_after(True, a)[0] == first_agent_after(True, a)[1] for a in moving)

@@ -135,6 +135,9 @@ class FormationEnv(ParallelEnv):
     :param seed: seed of the map pools (and of the map choice until ``reset`` gets a seed)
     :param render_mode: ``None`` or ``"rgb_array"``
     :param goal_reward: bonus ``G`` when the team reaches the goal
+    :param park_on_goal: an agent standing on its goal cell stays there whatever its action (as in
+        MAPF executions), so the team only has to bring the others in; ``False`` (the default until
+        measured): every agent keeps moving until all stand on their goals at once
     :param collision_penalty: penalty ``C`` on a collision (a positive number)
     :param formation_coef: weight of the formation loss in ``R1`` and ``R3``
     :param maps: custom obstacle grids (``True`` = obstacle) replacing the generated pool, e.g. for
@@ -159,6 +162,7 @@ class FormationEnv(ParallelEnv):
         seed: int = 0,
         render_mode: Optional[str] = None,
         goal_reward: float = 10.0,
+        park_on_goal: bool = False,
         collision_penalty: float = 10.0,
         formation_coef: float = 0.5,
         maps: Optional[Sequence[np.ndarray]] = None,
@@ -227,6 +231,7 @@ class FormationEnv(ParallelEnv):
         self.map_seed = int(seed)
         self.render_mode = render_mode
         self.goal_reward = float(goal_reward)
+        self.park_on_goal = bool(park_on_goal)
         self.collision_penalty = float(collision_penalty)
         self.formation_coef = float(formation_coef)
         self._custom_maps = maps
@@ -406,6 +411,8 @@ class FormationEnv(ParallelEnv):
         except KeyError as missing:
             raise KeyError(f"No action for {missing}; step() needs one action per agent in env.agents.") from None
         old = self._pos
+        if self.park_on_goal:
+            acts = [0 if cell == goal and a >= 0 else a for cell, goal, a in zip(old, self._goal_list, acts)]
         try:
             new = [(r + MOVES[a][0], c + MOVES[a][1]) if a >= 0 else None for (r, c), a in zip(old, acts)]
         except IndexError:
