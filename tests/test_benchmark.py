@@ -258,3 +258,11 @@ def test_shipped_grids_load_with_zoo_entries_and_the_papers_numbers(name, cells)
                 assert hyperparams["n_steps"] == int(1.5 * int(env.split("-")[1]))
     if grid.reference:
         assert set(grid.reference["values"]) <= set(grid.envs)
+
+
+def test_every_algorithm_has_an_optuna_search_space():
+    pytest.importorskip("optuna", reason="HPO needs the `hpo` extra: pip install -e '.[hpo]'")
+    from edrd_sb3.sb3.policies import ALGORITHMS
+    from edrd_sb3.zoo import optimize
+
+    assert set(ALGORITHMS) <= set(optimize.SAMPLERS)

@@ -93,7 +93,9 @@ def sample_edrd(trial: Any) -> Dict[str, Any]:
     }
 
 
-SAMPLERS: Dict[str, Callable[[Any], Dict[str, Any]]] = {"ppo": sample_ppo, "recurrent_ppo": sample_ppo, "a2c": sample_a2c}
+SAMPLERS: Dict[str, Callable[[Any], Dict[str, Any]]] = {
+    "ppo": sample_ppo, "recurrent_ppo": sample_ppo, "mappo": sample_ppo, "rmappo": sample_ppo, "a2c": sample_a2c,
+}
 
 
 def make_storage(url: Optional[str]) -> Any:
