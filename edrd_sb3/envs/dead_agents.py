@@ -51,8 +51,12 @@ class KeepDeadAgents(BaseParallelWrapper):
     def step(self, actions: Dict[str, Any]):
         living = [a for a in self.env.agents if a in actions]
         observations, rewards, terminations, truncations, infos = self.env.step({a: actions[a] for a in living})
-        was_dead = dict(self._dead)
         still_in = set(self.env.agents)
+        if not any(self._dead.values()) and len(still_in) in (0, len(self.possible_agents)):
+            # nobody has died (or everyone ended together): the env's own step is already complete
+            self.agents = list(self.env.agents)
+            return observations, rewards, terminations, truncations, infos
+        was_dead = dict(self._dead)
         for agent in self.possible_agents:
             self._dead[agent] = was_dead[agent] or agent not in still_in
         episode_over = all(terminations.get(a, False) or truncations.get(a, False) for a in still_in)
