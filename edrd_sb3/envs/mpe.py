@@ -11,9 +11,9 @@ COVER_RADIUS = 0.1  # a landmark counts as covered when an agent is this close (
 
 
 def make_spread(**kwargs) -> ParallelEnv:
-    from mpe2 import simple_spread_v3
+    from mpe2 import simple_spread_v4
 
-    return simple_spread_v3.parallel_env(**kwargs)
+    return simple_spread_v4.parallel_env(**kwargs)
 
 
 def make_communication(**kwargs) -> ParallelEnv:

@@ -122,7 +122,7 @@ class LookAheadController:
 
 class SpreadExpert(Expert):
     """
-    Expert for ``spread`` (mpe2 ``simple_spread_v3``): agents split the landmarks by an optimal
+    Expert for ``spread`` (mpe2 ``simple_spread_v4``): agents split the landmarks by an optimal
     assignment (Hungarian algorithm on agent-landmark distances) and each steers to its own with a
     :class:`LookAheadController`.
 
