@@ -1,11 +1,14 @@
-"""Benchmark grids of train runs and their report: ``python -m edrd_sb3.benchmark run|report|tsne``.
+"""Benchmark grids of train runs and their report: ``python -m edrd_sb3.benchmark run|report|archive|tsne``.
 
 ``run [GRID.yml] -o <bench>``
     envs x algos x reward modes x variants x seeds of ``python -m edrd_sb3.train``, each cell a run
     folder ``<bench>/<cell>/<algo>/<env>_<id>/``; resumable (run the same command again). ``--jobs K``
     local processes or ``--ray-address auto|ray://host:port|local`` (extra ``cluster``).
-``report <bench>``
-    ``runs.csv``, ``report.md`` (mean / IQM with 95% CIs, P(EDRD > X); extra ``benchmark``) and PNGs.
+``report <bench> [<bench> ...]``
+    ``runs.csv``, ``report.md`` (mean / IQM with 95% CIs, P(EDRD > X); extra ``benchmark``) and PNGs;
+    several folders (e.g. an archive in ``benchmarks/results/`` and new seeds) make one table.
+``archive <bench> <dest>``
+    Copy what ``report`` reads (summaries, arguments, curves; no models) to ``dest``, to commit it.
 ``tsne <run folder> [<run folder> ...]``
     Paper Fig. 8: t-SNE of the policies' (obs, one-hot action) pairs next to the demonstrations, and
     their energy distance to the demonstrations (extra ``analysis``).
@@ -44,10 +47,14 @@ def make_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     report = sub.add_parser("report", help="CSV, markdown tables and learning curves of a benchmark folder")
-    report.add_argument("bench", help="benchmark folder (or any folder of run folders)")
+    report.add_argument("bench", nargs="+", help="benchmark folder(s) (or any folder of run folders); several make one table")
     report.add_argument("-o", "--output", default=None, help="where to write (default: the benchmark folder)")
     report.add_argument("--reps", type=int, default=10_000, help="bootstrap replications")
     report.add_argument("--no-plots", action="store_true", help="tables only")
+
+    archive = sub.add_parser("archive", help="copy a benchmark folder's summaries and curves (no models) to commit them")
+    archive.add_argument("bench", help="benchmark folder")
+    archive.add_argument("dest", help="where to copy (e.g. benchmarks/results/spread_main)")
 
     tsne = sub.add_parser("tsne", help="t-SNE of policies' (obs, action) pairs vs the demonstrations (Fig. 8)")
     tsne.add_argument("runs", nargs="+", help="run folders (label=folder to name one)")
@@ -112,6 +119,11 @@ def main(argv: Optional[Sequence[str]] = None) -> Any:
         files = report["files"]
         print(f"Wrote {files['csv']}, {files['markdown']}" + "".join(f", {p}" for p in files["plots"]))
         return report
+    if args.command == "archive":
+        archived = bm.archive_benchmark(args.bench, args.dest)
+        print(f"Archived {len(archived)} finished runs of {args.bench} in {args.dest} "
+              f"(report it with: python -m edrd_sb3.benchmark report {args.dest})")
+        return archived
     from edrd_sb3.zoo.report import tsne_figure
 
     labelled = [item.partition("=")[::2] if "=" in item else ("", item) for item in args.runs]

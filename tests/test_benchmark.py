@@ -127,6 +127,28 @@ def test_report_statistics_on_a_fixture(tmp_path):
     assert os.path.isfile(os.path.join(bench, "demo_count_spread_ppo.png"))
 
 
+def test_archive_keeps_the_table_and_merges_with_new_seeds(tmp_path, capsys):
+    bench, later = str(tmp_path / "bench"), str(tmp_path / "later")
+    for seed in range(2):
+        fake_run(bench, bm.Cell("spread", "ppo", "edrd", bm.Variant(), seed), -20.0 - seed, -40.0)
+    open(os.path.join(bench, bm.GRID_FILE), "w").write("envs: [spread]\n")
+    open(os.path.join(bench, "spread-ppo-edrd-s0", "ppo", "spread_1", "spread.zip"), "wb").write(b"model")
+    archive = str(tmp_path / "archive")
+    benchmark.main(["archive", bench, archive])
+    assert "Archived 2 finished runs" in capsys.readouterr().out
+    archived_files = sorted(os.path.relpath(os.path.join(d, f), archive) for d, _, fs in os.walk(archive) for f in fs)
+    assert os.path.join("spread-ppo-edrd-s0", "ppo", "spread_1", "summary.yml") in archived_files
+    assert os.path.join("spread-ppo-edrd-s0", "cell.yml") in archived_files and "grid.yml" in archived_files
+    assert not any(name.endswith(".zip") for name in archived_files)  # no models
+    fake_run(later, bm.Cell("spread", "ppo", "edrd", bm.Variant(), 2), -22.0, -40.0)
+    merged = report.write_report([archive, later], str(tmp_path / "out"), reps=200, plots=False)
+    assert sorted(r.row["seed"] for r in merged["runs"]) == [0, 1, 2]
+    assert "| edrd | 3 (0,1,2) | -21.00" in merged["markdown"]
+    assert report.write_report(archive, str(tmp_path / "out1"), reps=200, plots=False)["markdown"].count("| edrd | 2 (0,1)") == 1
+    with pytest.raises(ValueError, match="in both"):
+        report.write_report([archive, bench], str(tmp_path / "out2"), reps=200, plots=False)
+
+
 def test_grid_file_and_errors(tmp_path, capsys, monkeypatch):
     grid = bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", "spread_main.yml"))
     names = [c.name for c in grid.cells()]

@@ -26,6 +26,7 @@ import yaml
 
 from edrd_sb3.core.atomic import atomic_path, atomic_write_text
 from edrd_sb3.sb3.reward_wrapper import REWARD_MODES
+from edrd_sb3.sb3.team_evaluation import EVALUATIONS_FILE
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.zoo.runs import RunPaths, run_ids
 
@@ -353,6 +354,57 @@ def record_result(bench: str, cell: Cell, result: Mapping[str, Any]) -> None:
 def save_grid(bench: str, grid: Grid) -> None:
     """Keep the grid beside its cells (``grid.yml``; cells of earlier grids in the folder stay)."""
     atomic_write_text(os.path.join(bench, GRID_FILE), hp.dump_yaml(grid.to_dict()))
+
+
+ARCHIVED_RUN_FILES = ("summary.yml", "args.yml", "config.yml", "command.txt")
+
+
+def finished_run_folders(bench: str) -> List[str]:
+    """Every run folder under ``bench`` whose ``summary.yml`` says the run finished (sorted)."""
+    found = []
+    for folder, _, files in os.walk(bench):
+        if "summary.yml" in files:
+            summary = read_yaml(os.path.join(folder, "summary.yml"))
+            if summary and summary.get("interrupted") is None:
+                found.append(folder)
+    return sorted(found)
+
+
+def _copy_atomic(source: str, target: str) -> None:
+    os.makedirs(os.path.dirname(target), exist_ok=True)
+    with open(source, "rb") as f:
+        data = f.read()
+    with atomic_path(target) as tmp:
+        with open(tmp, "wb") as f:
+            f.write(data)
+
+
+def archive_benchmark(bench: str, dest: str) -> List[str]:
+    """
+    Copy what ``report`` reads (``grid.yml``, each cell's ``cell.yml``, each finished run's summary,
+    arguments, config, command and ``evaluations.npz``) from ``bench`` to ``dest``, same layout, no models:
+    a few KB per run, small enough to commit, so a table can be regenerated and extended with more
+    seeds after the benchmark folder is gone (``report dest new_bench``).
+
+    :return: the run folders archived (relative to ``bench``)
+    """
+    runs = finished_run_folders(bench)
+    if not runs:
+        raise FileNotFoundError(f"No finished runs (summary.yml with interrupted: null) under {bench!r}.")
+    if os.path.isfile(os.path.join(bench, GRID_FILE)):
+        _copy_atomic(os.path.join(bench, GRID_FILE), os.path.join(dest, GRID_FILE))
+    archived = []
+    for folder in runs:
+        relative = os.path.relpath(folder, bench)
+        names = [*ARCHIVED_RUN_FILES, EVALUATIONS_FILE]
+        for name in names:
+            if os.path.isfile(os.path.join(folder, name)):
+                _copy_atomic(os.path.join(folder, name), os.path.join(dest, relative, name))
+        cell_state = os.path.join(os.path.dirname(os.path.dirname(folder)), CELL_STATE)
+        if os.path.isfile(cell_state):
+            _copy_atomic(cell_state, os.path.join(dest, os.path.dirname(os.path.dirname(relative)), CELL_STATE))
+        archived.append(relative)
+    return archived
 
 
 @dataclasses.dataclass

@@ -13,11 +13,11 @@ import os
 import shlex
 import time
 import warnings
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from edrd_sb3.zoo.benchmark import CELL_STATE, GRID_FILE, load_curve, read_yaml, require
+from edrd_sb3.zoo.benchmark import CELL_STATE, GRID_FILE, finished_run_folders, load_curve, read_yaml, require
 from edrd_sb3.zoo.runs import RunPaths
 
 REFERENCE_REWARD = "edrd"
@@ -47,11 +47,9 @@ def method_label(reward: str, variant: str) -> str:
 def find_runs(bench: str) -> List[Run]:
     """Every finished run under ``bench`` (a benchmark folder or any folder of run folders), sorted."""
     runs = []
-    for folder, _, files in os.walk(bench):
-        if "summary.yml" not in files:
-            continue
+    for folder in finished_run_folders(bench):
         summary = read_yaml(os.path.join(folder, "summary.yml"))
-        if not summary or summary.get("interrupted") is not None or summary.get("final_mean_team_return") is None:
+        if summary.get("final_mean_team_return") is None:
             continue
         cell = read_yaml(os.path.join(os.path.dirname(os.path.dirname(folder)), CELL_STATE))
         row: Dict[str, Any] = {
@@ -73,6 +71,31 @@ def find_runs(bench: str) -> List[Run]:
             row[f"final_mean_{name}"] = stats.get("mean")
             row[f"final_std_{name}"] = stats.get("std")
         runs.append(Run(row, load_curve(RunPaths(folder, str(row["env"])).evaluations)))
+    runs.sort(key=lambda r: (str(r.row["env"]), str(r.row["algo"]), r.method, int(r.row["seed"] or 0)))
+    return runs
+
+
+def find_runs_in(benches: Sequence[str]) -> List[Run]:
+    """
+    The finished runs of several benchmark folders (e.g. an archive in the repo and this week's new seeds)
+    as one list; ``run_folder`` then names the folder too.
+
+    :raises ValueError: when two folders hold the same run (env, algo, method, seed)
+    """
+    if len(benches) == 1:
+        return find_runs(benches[0])
+    runs: List[Run] = []
+    seen: Dict[Tuple[Any, ...], str] = {}
+    for bench in benches:
+        for run in find_runs(bench):
+            run.row["run_folder"] = os.path.join(bench, run.row["run_folder"])
+            key = (run.row["env"], run.row["algo"], run.method, run.row["seed"])
+            if key in seen:
+                raise ValueError(
+                    f"{key} is in both {seen[key]!r} and {run.row['run_folder']!r}: give each run to one folder only."
+                )
+            seen[key] = run.row["run_folder"]
+            runs.append(run)
     runs.sort(key=lambda r: (str(r.row["env"]), str(r.row["algo"]), r.method, int(r.row["seed"] or 0)))
     return runs
 
@@ -296,24 +319,27 @@ def _pyplot() -> Any:
     return plt
 
 
-def write_report(bench: str, out_dir: Optional[str] = None, reps: int = 10_000, plots: bool = True,
+def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None, reps: int = 10_000, plots: bool = True,
                  argv: Sequence[str] = ()) -> Dict[str, Any]:
     """
-    Write ``runs.csv``, ``report.md`` and the PNGs into ``out_dir`` (default: the benchmark folder).
+    Write ``runs.csv``, ``report.md`` and the PNGs into ``out_dir`` (default: the first benchmark folder).
 
+    :param bench: a benchmark folder, or several whose runs make one table (the first one's
+        ``grid.yml`` gives the reference values)
     :return: the files written and the runs found
     """
     from edrd_sb3.core.atomic import atomic_write_text
     from edrd_sb3.zoo.experiment import git_commit
 
-    runs = find_runs(bench)
+    benches = [bench] if isinstance(bench, str) else list(bench)
+    runs = find_runs_in(benches)
     if not runs:
-        raise FileNotFoundError(f"No finished runs (summary.yml with interrupted: null) under {bench!r}.")
-    out_dir = out_dir or bench
+        raise FileNotFoundError(f"No finished runs (summary.yml with interrupted: null) under {', '.join(map(repr, benches))}.")
+    out_dir = out_dir or benches[0]
     os.makedirs(out_dir, exist_ok=True)
     command = shlex.join(["python", "-m", "edrd_sb3.benchmark", *argv]) if argv else (
-        f"python -m edrd_sb3.benchmark report {shlex.quote(bench)}")
-    grid = read_yaml(os.path.join(bench, GRID_FILE))
+        shlex.join(["python", "-m", "edrd_sb3.benchmark", "report", *benches]))
+    grid = next((g for g in (read_yaml(os.path.join(b, GRID_FILE)) for b in benches) if g), {})
     markdown = markdown_tables(runs, command, git_commit(), reps=reps, reference_values=grid.get("reference"))
     files = {"csv": write_csv(os.path.join(out_dir, "runs.csv"), runs), "markdown": os.path.join(out_dir, "report.md")}
     atomic_write_text(files["markdown"], markdown + "\n")
