@@ -323,3 +323,21 @@ def test_park_on_goal_keeps_an_arrived_agent_in_place():
     moving = [a for a in range(1, 5) if first_agent_after(False, a)[0] != first_agent_after(False, a)[1]]
     assert moving, "some move must take agent 0 off its goal without parking"
     assert all(first_agent_after(True, a)[0] == first_agent_after(True, a)[1] for a in moving)
+
+
+def test_without_end_on_collision_a_collision_blocks_the_move_and_the_episode_goes_on():
+    starts = [(0, 4), (0, 3), (1, 4)]
+    env = tiny_env(starts, end_on_collision=False)
+    _, rew, term, trunc, info = step(env, UP, STAY, STAY)  # border
+    assert env.last_collision == "border" and not any(term.values()) and not any(trunc.values())
+    assert set(rew.values()) == {-10.0} and env.positions.tolist() == [list(s) for s in starts]
+    assert env.agents == AGENTS and info == {a: {} for a in AGENTS}
+    _, _, term, _, _ = step(env, LEFT, RIGHT, STAY)  # swap: blocked again
+    assert not any(term.values())
+    # the team still has to reach the goal; the final infos count the collisions
+    while env.agents:
+        _, _, term, trunc, info = step(env, STAY, STAY, STAY)
+    assert all(trunc.values()) and info["agent_0"]["collisions"] == 2.0 and info["agent_0"]["collision"] == 0.0
+    ended = tiny_env(starts)
+    _, _, _, _, info = step(ended, UP, STAY, STAY)
+    assert info["agent_0"]["collisions"] == 1.0 and info["agent_0"]["collision"] == 1.0

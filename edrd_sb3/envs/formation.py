@@ -139,6 +139,9 @@ class FormationEnv(ParallelEnv):
         MAPF executions), so the team only has to bring the others in; ``False`` (the default until
         measured): every agent keeps moving until all stand on their goals at once
     :param collision_penalty: penalty ``C`` on a collision (a positive number)
+    :param end_on_collision: a collision ends the episode (the paper: "the round ends when the agents
+        reach the target position or hit an object"); ``False``: the move is blocked (nobody moves),
+        ``C`` is paid and the episode goes on until the goal or ``max_steps``
     :param formation_coef: weight of the formation loss in ``R1`` and ``R3``
     :param maps: custom obstacle grids (``True`` = obstacle) replacing the generated pool, e.g. for
         tests; ``map_size`` and ``obstacle_density`` are then ignored
@@ -164,6 +167,7 @@ class FormationEnv(ParallelEnv):
         goal_reward: float = 10.0,
         park_on_goal: bool = False,
         collision_penalty: float = 10.0,
+        end_on_collision: bool = True,
         formation_coef: float = 0.5,
         maps: Optional[Sequence[np.ndarray]] = None,
         starts: Optional[Sequence[Cell]] = None,
@@ -233,6 +237,7 @@ class FormationEnv(ParallelEnv):
         self.goal_reward = float(goal_reward)
         self.park_on_goal = bool(park_on_goal)
         self.collision_penalty = float(collision_penalty)
+        self.end_on_collision = bool(end_on_collision)
         self.formation_coef = float(formation_coef)
         self._custom_maps = maps
 
@@ -353,6 +358,7 @@ class FormationEnv(ParallelEnv):
         self._t = 0
         self._return = 0.0
         self._loss_sum = 0.0
+        self._collisions = 0
         self.last_collision = None
         obs = self._observations()
         return {a: obs[i] for i, a in enumerate(self.agents)}, {a: {} for a in self.agents}
@@ -443,7 +449,9 @@ class FormationEnv(ParallelEnv):
             reward -= self.formation_coef * loss
         self._return += reward
 
-        done = collided or success
+        if collided:
+            self._collisions += 1
+        done = success or (collided and self.end_on_collision)
         truncated = not done and self._t >= self.max_steps
         obs = self._observations()
         agents = self.agents
@@ -467,7 +475,8 @@ class FormationEnv(ParallelEnv):
             "formation_loss": self._loss_sum / steps,
             "success": float(self._t > 0 and self.last_collision is None and self._pos == self._goal_list),
             "mean_step_reward": self._return / steps,
-            "collision": float(self.last_collision is not None),
+            "collision": float(self.end_on_collision and self.last_collision is not None),  # ended in a collision
+            "collisions": float(self._collisions),  # collision steps (> 1 only without end_on_collision)
             # diagnostics of unfinished episodes: how many agents stand on their own goal cell, and
             # the team's mean BFS distance to the goals (0 at success)
             "agents_on_goal": float(sum(p == g for p, g in zip(self._pos, self._goal_list))),
