@@ -3,6 +3,9 @@
 Arrays: ``obs`` ``[N, n_agents, *obs_shape]``, ``actions`` ``[N, n_agents, *act_shape]``,
 ``episode`` ``[N]``; plus ``meta``, a JSON string (format version, env id and kwargs, agent names
 and types, space descriptions, expert kind, per-episode returns, the filter used, package version).
+Envs with an action mask in the observation (:mod:`edrd_sb3.envs.action_mask`) keep ``obs``
+without it and the masks in the optional ``action_masks`` ``[N, n_agents, n_actions]`` (for
+behaviour cloning; the discriminator never sees them).
 """
 
 import json
@@ -16,10 +19,12 @@ import numpy as np
 from gymnasium import spaces
 
 from edrd_sb3.core.atomic import atomic_path
+from edrd_sb3.envs.action_mask import unmasked_space
 from edrd_sb3.version import __version__
 
 FORMAT_VERSION = 1
 REQUIRED_ARRAYS = ("obs", "actions", "episode", "meta")
+OPTIONAL_ARRAYS = ("action_masks",)
 
 
 class DemonstrationError(ValueError):
@@ -48,15 +53,21 @@ class Demonstrations:
     :param actions: actions, ``[N, n_agents, *act_shape]`` (integers for discrete spaces)
     :param episode: index of the episode each row comes from, ``[N]``
     :param meta: everything else (see module docstring)
+    :param action_masks: legal actions when the observations carried a mask, ``[N, n_agents, n_actions]``
     """
 
     obs: np.ndarray
     actions: np.ndarray
     episode: np.ndarray
     meta: Dict[str, Any] = field(default_factory=dict)
+    action_masks: Optional[np.ndarray] = None
 
     def __post_init__(self) -> None:
         check_arrays(self.obs, self.actions, self.episode)
+        if self.action_masks is not None and self.action_masks.shape[:2] != self.obs.shape[:2]:
+            raise DemonstrationError(
+                f"Malformed demonstrations: `action_masks` has shape {self.action_masks.shape}, obs {self.obs.shape}."
+            )
 
     def __len__(self) -> int:
         return len(self.obs)
@@ -74,14 +85,19 @@ class Demonstrations:
         :param agent_indices: the agents to keep (default: all)
         :param rows: boolean mask or indices of the rows (joint steps) to keep (default: all)
         :return: ``"obs"`` ``[n_rows * n_agents, *obs_shape]`` and ``"actions"``
-            ``[n_rows * n_agents, *act_shape]``
+            ``[n_rows * n_agents, *act_shape]`` (and ``"action_masks"`` when the demos have them)
         """
-        obs, actions = self.obs, self.actions
-        if rows is not None:
-            obs, actions = obs[rows], actions[rows]
-        if agent_indices is not None:
-            obs, actions = obs[:, agent_indices], actions[:, agent_indices]
-        return {"obs": obs.reshape(-1, *self.obs.shape[2:]), "actions": actions.reshape(-1, *self.actions.shape[2:])}
+        arrays = {"obs": self.obs, "actions": self.actions}
+        if self.action_masks is not None:
+            arrays["action_masks"] = self.action_masks
+        pairs = {}
+        for key, array in arrays.items():
+            if rows is not None:
+                array = array[rows]
+            if agent_indices is not None:
+                array = array[:, agent_indices]
+            pairs[key] = array.reshape(-1, *array.shape[2:])
+        return pairs
 
 
 def check_arrays(obs: np.ndarray, actions: np.ndarray, episode: np.ndarray) -> None:
@@ -116,7 +132,9 @@ def validate_demonstrations(
     n_agents: Optional[int] = None,
     agent_names: Optional[List[str]] = None,
 ) -> None:
-    """Check the demos against an env's (per-agent) spaces and agent count; list every mismatch."""
+    """Check the demos against an env's (per-agent) spaces and agent count; list every mismatch
+    (the observations without the env's action mask, see :mod:`edrd_sb3.envs.action_mask`)."""
+    observation_space = unmasked_space(observation_space)
     problems = []
     if n_agents is not None and demos.n_agents != n_agents:
         problems.append(f"the demos have {demos.n_agents} agents per step, the env has {n_agents}")
@@ -169,9 +187,10 @@ def save_demonstrations(path: str, demos: Demonstrations) -> str:
     if not path.endswith(".npz"):
         path += ".npz"
     meta = {"format_version": FORMAT_VERSION, "package_version": __version__, **demos.meta}
+    optional = {} if demos.action_masks is None else {"action_masks": demos.action_masks}
     with atomic_path(path, suffix=".npz") as tmp:
         np.savez_compressed(
-            tmp, obs=demos.obs, actions=demos.actions, episode=demos.episode, meta=np.array(json.dumps(meta))
+            tmp, obs=demos.obs, actions=demos.actions, episode=demos.episode, meta=np.array(json.dumps(meta)), **optional
         )
     return path
 
@@ -195,7 +214,7 @@ def load_demonstrations(path: str, env: Any = None) -> Demonstrations:
             missing = [k for k in REQUIRED_ARRAYS if k not in data.files]
             if missing:
                 raise DemonstrationError(f"{path!r} lacks the arrays {missing}; it was not written by save_demonstrations.")
-            arrays = {k: data[k] for k in REQUIRED_ARRAYS}
+            arrays = {k: data[k] for k in REQUIRED_ARRAYS + OPTIONAL_ARRAYS if k in data.files}
     except DemonstrationError:
         raise
     except (ValueError, OSError, EOFError, zipfile.BadZipFile, zlib.error) as e:
@@ -211,7 +230,7 @@ def load_demonstrations(path: str, env: Any = None) -> Demonstrations:
         raise DemonstrationError(
             f"{path!r} uses format version {meta['format_version']}; this edrd_sb3 reads up to {FORMAT_VERSION}. Upgrade edrd_sb3."
         )
-    demos = Demonstrations(arrays["obs"], arrays["actions"], arrays["episode"], meta)
+    demos = Demonstrations(arrays["obs"], arrays["actions"], arrays["episode"], meta, arrays.get("action_masks"))
     if env is not None:
         validate_against_env(demos, env)
     return demos

@@ -7,6 +7,7 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from edrd_sb3.data.demonstrations import Demonstrations, describe_space
+from edrd_sb3.envs.action_mask import legal_actions, strip_action_mask, unmasked_space
 from edrd_sb3.envs.registry import EnvLike, env_agent_types, env_spec_or_none, make_parallel_env
 from edrd_sb3.experts.base import Expert
 from edrd_sb3.core.layout import default_agent_type
@@ -105,6 +106,9 @@ def collect_demonstrations(
     bar.close()
     par_env.close()
     obs = np.concatenate([episodes[i]["obs"] for i in kept])[:n_demos]
+    obs_space = par_env.observation_space(par_env.possible_agents[0])
+    masks = legal_actions(obs, obs_space)  # kept apart: the discriminator sees obs without the mask
+    obs = strip_action_mask(obs, obs_space)
     actions = np.concatenate([episodes[i]["actions"] for i in kept])[:n_demos]
     episode = np.concatenate([np.full(len(episodes[i]["obs"]), k) for k, i in enumerate(kept)])[:n_demos]
     first = par_env.possible_agents[0]
@@ -116,7 +120,7 @@ def collect_demonstrations(
         "agent_types": list(
             env_agent_types(env, par_env.possible_agents) or [default_agent_type(a) for a in par_env.possible_agents]
         ),
-        "observation_space": describe_space(par_env.observation_space(first)),
+        "observation_space": describe_space(unmasked_space(obs_space)),
         "action_space": describe_space(par_env.action_space(first)),
         "expert": expert_kind or type(expert).__name__,
         "seed": seed,
@@ -126,4 +130,4 @@ def collect_demonstrations(
         "filter": {"min_return": min_return, "top_frac": top_frac},
     }
     actions = actions.astype(np.int64) if np.issubdtype(actions.dtype, np.integer) else actions.astype(np.float32)
-    return Demonstrations(obs.astype(np.float32), actions, episode.astype(np.int64), meta)
+    return Demonstrations(obs.astype(np.float32), actions, episode.astype(np.int64), meta, masks)

@@ -10,7 +10,9 @@ train only the value function for a while, so the first advantages are not noise
 
 A centralised-critic model (MAPPO, see :mod:`edrd_sb3.sb3.central_state`) is cloned from the same
 local observations: they are padded with zeros to the model's observation size, only the local
-part of the statistics is seeded, and the actor reads only the local part.
+part of the statistics is seeded, and the actor reads only the local part. With an action mask in
+the observation (:mod:`edrd_sb3.envs.action_mask`) the demonstrations' recorded masks are put back
+(all actions legal where they have none), so the cloned log-probabilities are the masked ones.
 """
 
 from dataclasses import dataclass
@@ -24,6 +26,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.data.demonstrations import Demonstrations
+from edrd_sb3.envs.action_mask import unmasked_space, with_action_mask
 from edrd_sb3.sb3.central_state import local_observation_space, pad_local_obs
 from edrd_sb3.sb3.internals import critic_modules, is_recurrent, lstm_state_shape
 
@@ -149,13 +152,15 @@ def behavior_clone(
     """
     if epochs < 0 or batch_size < 1 or not 0.0 <= val_fraction < 1.0:
         raise ValueError("epochs must be >= 0, batch_size >= 1 and val_fraction in [0, 1).")
-    local_shape = local_observation_space(model.observation_space).shape
+    local_space = local_observation_space(model.observation_space)
+    local_shape = unmasked_space(local_space).shape
     if demos.obs.shape[2:] != local_shape:
         raise ValueError(f"The demonstrations observe {demos.obs.shape[2:]} per agent but the model {local_shape}.")
     split = split_by_episode(demos, val_fraction, seed)
     train, val = demos.pairs_of_agents(rows=split["train"]), demos.pairs_of_agents(rows=split["val"])
     for part in (train, val):
-        part["obs"] = pad_local_obs(part["obs"].astype(np.float32), model.observation_space)
+        local = with_action_mask(part["obs"].astype(np.float32), part.pop("action_masks", None), local_space)
+        part["obs"] = pad_local_obs(local, model.observation_space)
     if vec_normalize is not None:
         seed_normalization(vec_normalize, demos)
         train["obs"] = vec_normalize.normalize_obs(train["obs"]).astype(np.float32)

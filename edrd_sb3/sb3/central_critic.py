@@ -5,7 +5,8 @@ The observation is a :class:`~edrd_sb3.sb3.central_state.CentralStateBox`
 :class:`~edrd_sb3.sb3.central_state.CentralStateVecEnv`). Through SB3's own extension points
 (separate features extractors, ``share_features_extractor=False``) the actor reads only the local
 part and the critic only the global state and the agent index. The recurrent policy gives the
-critic an LSTM of its own over that input.
+critic an LSTM of its own over that input. When the local part carries an action mask
+(:mod:`edrd_sb3.envs.action_mask`), illegal actions get probability 0.
 """
 
 from typing import Any, Dict, Tuple
@@ -18,6 +19,7 @@ from stable_baselines3.common.torch_layers import BaseFeaturesExtractor, MlpExtr
 from stable_baselines3.common.type_aliases import Schedule
 from torch import nn
 
+from edrd_sb3.sb3.action_mask import ActionMaskMixin
 from edrd_sb3.sb3.central_state import CentralStateBox
 
 
@@ -102,7 +104,7 @@ class _CentralCriticMixin:
         super()._build(lr_schedule)  # type: ignore[misc]
 
 
-class CentralCriticPolicy(_CentralCriticMixin, ActorCriticPolicy):
+class CentralCriticPolicy(ActionMaskMixin, _CentralCriticMixin, ActorCriticPolicy):
     """
     ``ActorCriticPolicy`` with a centralised critic: the actor sees the local observation, the
     critic the team's global state and the agent's index (for PPO and A2C). Takes the keyword
@@ -126,7 +128,7 @@ class CentralCriticPolicy(_CentralCriticMixin, ActorCriticPolicy):
         )
 
 
-class RecurrentCentralCriticPolicy(_CentralCriticMixin, RecurrentActorCriticPolicy):
+class RecurrentCentralCriticPolicy(ActionMaskMixin, _CentralCriticMixin, RecurrentActorCriticPolicy):
     """
     sb3-contrib's ``RecurrentActorCriticPolicy`` with a centralised critic: the actor LSTM reads the
     local observation, the critic's own LSTM the global state and the agent index (for

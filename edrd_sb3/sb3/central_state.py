@@ -16,6 +16,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepReturn
 
 from edrd_sb3.core.layout import TeamLayout
+from edrd_sb3.envs.action_mask import MaskedBox
 from edrd_sb3.envs.global_state import RESET_STATE_KEY, STATE_KEY
 from edrd_sb3.sb3.vec_env import PettingZooVecEnv, find_wrapper
 
@@ -23,11 +24,15 @@ from edrd_sb3.sb3.vec_env import PettingZooVecEnv, find_wrapper
 class CentralStateBox(spaces.Box):
     """
     A flat ``Box`` ``[local obs | global state | one-hot agent index]`` that declares its split.
+    A :class:`~edrd_sb3.envs.action_mask.MaskedBox` local space keeps its mask declared (``mask_start``,
+    ``mask_dim``: the end of the local part).
 
-    :param local_space: the agent's own observation space (a flat ``Box``)
+    :param local_space: the agent's own observation space (a flat ``Box``, possibly a ``MaskedBox``)
     :param state_space: the space of the team's global state (a flat ``Box``)
     :param n_agents: agents of a team (length of the one-hot index)
     """
+
+    mask_dim = 0  # models pickled before masks existed have none
 
     def __init__(self, local_space: spaces.Box, state_space: spaces.Box, n_agents: int):
         if len(local_space.shape) != 1 or len(state_space.shape) != 1:
@@ -40,11 +45,19 @@ class CentralStateBox(spaces.Box):
         self.local_dim = int(local_space.shape[0])
         self.state_dim = int(state_space.shape[0])
         self.n_agents = int(n_agents)
+        self.mask_dim = int(getattr(local_space, "mask_dim", 0) or 0)
+
+    @property
+    def mask_start(self) -> int:
+        return self.local_dim - self.mask_dim
 
     @property
     def local_space(self) -> spaces.Box:
         """The agent's own observation space (the first ``local_dim`` entries)."""
-        return spaces.Box(self.low[: self.local_dim], self.high[: self.local_dim], dtype=np.float32)
+        local = spaces.Box(self.low[: self.local_dim], self.high[: self.local_dim], dtype=np.float32)
+        if self.mask_dim:
+            return MaskedBox(spaces.Box(local.low[: self.mask_start], local.high[: self.mask_start]), self.mask_dim)
+        return local
 
     def __repr__(self) -> str:
         return f"CentralStateBox(local_dim={self.local_dim}, state_dim={self.state_dim}, n_agents={self.n_agents})"

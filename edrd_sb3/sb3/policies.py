@@ -38,11 +38,15 @@ ALGORITHMS: Dict[str, str] = {
 }
 ALIASES: Dict[str, str] = {"ppo_lstm": "recurrent_ppo"}
 # Policies by the name a zoo file or -params gives (an allow-list: nothing else is imported).
+# All of them mask illegal actions when the observation declares a mask (sb3/action_mask.py).
 POLICIES: Dict[str, str] = {
     "CentralCriticPolicy": "edrd_sb3.sb3.central_critic:CentralCriticPolicy",
     "RecurrentCentralCriticPolicy": "edrd_sb3.sb3.central_critic:RecurrentCentralCriticPolicy",
+    "MaskedMlpPolicy": "edrd_sb3.sb3.action_mask:MaskedActorCriticPolicy",
+    "MaskedMlpLstmPolicy": "edrd_sb3.sb3.action_mask:MaskedRecurrentActorCriticPolicy",
 }
-RECURRENT_POLICIES = ("RecurrentCentralCriticPolicy",)
+RECURRENT_POLICIES = ("RecurrentCentralCriticPolicy", "MaskedMlpLstmPolicy")
+CENTRAL_CRITIC_POLICIES = ("CentralCriticPolicy", "RecurrentCentralCriticPolicy")
 
 
 def _squash(name: str) -> str:
@@ -108,7 +112,7 @@ def policy_class(name: str, algo: str) -> Union[str, Type[BasePolicy]]:
 def is_central_critic(policy: Union[str, type, None]) -> bool:
     """Whether ``policy`` (a name or a class) is one of the centralised-critic policies of :data:`POLICIES`."""
     name = policy if isinstance(policy, str) else getattr(policy, "__name__", None)
-    return name in POLICIES
+    return name in CENTRAL_CRITIC_POLICIES
 
 
 def _resolve_path(path: PathLike) -> str:
@@ -158,7 +162,8 @@ def detect_algo(path: PathLike) -> Type[BaseAlgorithm]:
     data = read_model_data(path)
     policy_module = str(data.get("policy_class", {}).get("__module__", ""))
     init = re.match(r"<function (\w+)\.__init__", str(data.get("policy_class", {}).get("__init__", "")))
-    if "recurrent" in policy_module or (init is not None and init.group(1) in RECURRENT_POLICIES):
+    recurrent_inits = ("RecurrentActorCriticPolicy", "RecurrentCentralCriticPolicy")
+    if "recurrent" in policy_module or (init is not None and init.group(1) in recurrent_inits):
         return algo_class("recurrent_ppo")
     if "clip_range" in data:
         return algo_class("ppo")

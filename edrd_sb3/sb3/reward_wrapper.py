@@ -10,6 +10,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepR
 from edrd_sb3.core.decomposition import DEFAULT_EPS, imitation_rewards, normalize_weights, reward_shares, rewards_from_shares
 from edrd_sb3.core.layout import TeamLayout, make_layout
 from edrd_sb3.core.reward_model import EDRDRewardModel
+from edrd_sb3.envs.action_mask import strip_action_mask, unmasked_space
 from edrd_sb3.data.demonstrations import Demonstrations, load_demonstrations, validate_demonstrations
 from edrd_sb3.sb3.vec_env import DEFAULT_TEAM_REDUCTION, PettingZooVecEnv, active_mask, find_wrapper, team_rewards
 
@@ -88,8 +89,8 @@ def build_reward_model(
     base = find_wrapper(venv, PettingZooVecEnv)
     known_names = list(layout.agent_names) if base is not None and base.layout == layout else None
     validate_demonstrations(demonstrations, venv.observation_space, venv.action_space, layout.n_agents, known_names)
-    return EDRDRewardModel.from_demonstrations(
-        demonstrations, layout, venv.observation_space, venv.action_space, seed=seed, **reward_model_kwargs
+    return EDRDRewardModel.from_demonstrations(  # the discriminator never sees an action mask
+        demonstrations, layout, unmasked_space(venv.observation_space), venv.action_space, seed=seed, **reward_model_kwargs
     )
 
 
@@ -260,8 +261,9 @@ class EDRDRewardWrapper(VecEnvWrapper):
                 return rewards, shares.reshape(-1)
             return (shares * team_r[:, None]).reshape(-1), shares.reshape(-1)
         assert self.reward_model is not None
-        d = self.layout.to_teams(self.reward_model.score(self._last_obs, self._actions))
-        self.reward_model.record(self._last_obs, self._actions, None if active is None else active.reshape(-1))
+        obs = strip_action_mask(self._last_obs, self.observation_space)
+        d = self.layout.to_teams(self.reward_model.score(obs, self._actions))
+        self.reward_model.record(obs, self._actions, None if active is None else active.reshape(-1))
         if self.mode == "gail":
             new_rewards = imitation_rewards(d, active, self.eps)
             shares = normalize_weights(np.ones_like(d), active)

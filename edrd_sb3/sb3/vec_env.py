@@ -17,6 +17,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvIndices, VecEnvObs, VecEnvStepReturn
 
 from edrd_sb3.core.layout import TeamLayout, make_layout
+from edrd_sb3.envs.action_mask import legal_actions
 from edrd_sb3.envs.dead_agents import KeepDeadAgents
 from edrd_sb3.envs.global_state import StateInInfo, env_state_space
 from edrd_sb3.envs.registry import EnvLike, env_agent_types, make_parallel_env
@@ -330,7 +331,8 @@ def repair_vec_env(
 
 def check_parallel_env(par_env: Any) -> None:
     """
-    Reset ``par_env`` and take one step with valid actions; raise a ``ValueError`` naming the agent
+    Reset ``par_env`` and take one step with valid actions (legal ones where the observation carries an
+    action mask, see :mod:`edrd_sb3.envs.action_mask`); raise a ``ValueError`` naming the agent
     and the shapes when an observation does not fit its declared space (SuperSuit would fail later
     with a bare "Output array is the wrong shape").
     """
@@ -351,7 +353,8 @@ def check_parallel_env(par_env: Any) -> None:
     for agent in par_env.agents:
         space = par_env.action_space(agent)
         space.seed(0)
-        actions[agent] = space.sample()
+        legal = legal_actions(observations[agent], par_env.observation_space(agent))
+        actions[agent] = space.sample() if legal is None else space.sample(mask=legal.astype(np.int8))
     if actions:
         check(par_env.step(actions)[0], "step()")
 

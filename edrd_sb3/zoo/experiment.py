@@ -28,6 +28,8 @@ from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.demonstrations import DemonstrationError, Demonstrations, load_demonstrations, save_demonstrations
 from edrd_sb3.data.recorder import collect_demonstrations
 from edrd_sb3.envs.registry import evaluation_env_kwargs, env_folder_name, get_env_spec, import_env_modules, list_envs
+from edrd_sb3.envs.action_mask import mask_slice
+from edrd_sb3.sb3.action_mask import ActionMaskMixin, ActionMaskVecNormalize
 from edrd_sb3.sb3.behavior_cloning import BCResult, CriticWarmupCallback, behavior_clone
 from edrd_sb3.sb3.callbacks import EDRDCallback
 from edrd_sb3.sb3.central_state import CentralStateVecEnv
@@ -39,7 +41,7 @@ from edrd_sb3.sb3.team_evaluation import (
 )
 from edrd_sb3.sb3.vec_env import TeamVecMonitor, find_wrapper, make_vec_env
 from edrd_sb3.zoo import hyperparams as hp
-from edrd_sb3.zoo.errors import explained
+from edrd_sb3.zoo.errors import ConfigurationError, explained
 from edrd_sb3.zoo.runs import DEFAULT_LOG_FOLDER, RunPaths, new_run, run_log_folder, vecnormalize_for_model
 from edrd_sb3.zoo.snapshots import (
     ResumePoint,
@@ -293,6 +295,8 @@ class ExperimentManager:
             vec_normalize = VecNormalize.load(self.resume.snapshot.vecnormalize, observed)
             vec_normalize.training = True
             return vec_normalize
+        if mask_slice(observed.observation_space) is not None:  # normalise all but the action mask
+            return ActionMaskVecNormalize(observed, **norm_kwargs)
         return VecNormalize(observed, **norm_kwargs)
 
     def _make_model(self) -> BaseAlgorithm:
@@ -304,7 +308,15 @@ class ExperimentManager:
             model.set_random_seed(args.seed + model.num_timesteps)
             return model
         kwargs = hp.algo_kwargs(args.algo, hyperparams)
-        return algo(hp.policy(args.algo, hyperparams), self.venv, seed=args.seed, **kwargs, **common)
+        policy = hp.policy(args.algo, hyperparams)
+        if mask_slice(self.venv.observation_space) is not None and not (
+            isinstance(policy, type) and issubclass(policy, ActionMaskMixin)
+        ):
+            raise ConfigurationError(
+                f"The env's observations carry an action mask but `policy: {hyperparams.get('policy', 'MlpPolicy')}` "
+                "ignores it: use MaskedMlpPolicy / MaskedMlpLstmPolicy (or --algo mappo / rmappo)."
+            )
+        return algo(policy, self.venv, seed=args.seed, **kwargs, **common)
 
     def _write_run_files(self) -> None:
         """``command.txt``, ``args.yml`` and ``config.yml``, atomically. A continued run records the run

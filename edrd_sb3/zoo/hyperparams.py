@@ -274,7 +274,7 @@ def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
     if central != policies.is_central_critic(policy):
         raise HyperparameterError(
             f"`central_state: {str(central).lower()}` with `policy: {policy}`: a centralised-critic policy "
-            f"({', '.join(policies.POLICIES)}) needs `central_state: true` and only it can use one "
+            f"({', '.join(policies.CENTRAL_CRITIC_POLICIES)}) needs `central_state: true` and only it can use one "
             "(--algo mappo / rmappo set both)."
         )
     for key, value in hyperparams.items():
