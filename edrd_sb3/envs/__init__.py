@@ -2,6 +2,7 @@
 
 from edrd_sb3.envs import mpe  # noqa: F401  (registers spread, communication)
 from edrd_sb3.envs import formation  # noqa: F401  (registers formation-<size>-<density>)
+from edrd_sb3.envs import smax  # noqa: F401  (registers smax-<map>; JaxMARL is imported only when one is built)
 from edrd_sb3.envs.registry import (
     EnvSpec,
     UnknownEnvError,
