@@ -78,3 +78,96 @@ formation-512-0.05: &formation512
   n_demos: 1024
 
 formation-512-0.15: *formation512
+
+# SMAX maps (smax-<map>: the [smax] extra; SMAX is not SMAC, docs/smax.md). Paper Table 5 (SMAC): 8 env
+# copies, rollout (buffer length) 400 (no recurrence here: the actions are masked by MaskedMlpPolicy); 4 minibatches per rollout
+# (batch_size = 8 * 400 * n_agents / 4), n_demos from paper Table 1. NOT YET MEASURED: n_timesteps
+# (agent-steps) is a placeholder of 2M env steps per agent. No expert ships yet: train with --reward team,
+# or give --expert model.zip / --demos demos.npz.
+smax-3m:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 2400
+  n_timesteps: 6000000
+  n_demos: 804
+
+smax-8m:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 6400
+  n_timesteps: 16000000
+  n_demos: 1044
+
+smax-25m:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 20000
+  n_timesteps: 50000000
+  n_demos: 1097
+
+smax-5m_vs_6m:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 4000
+  n_timesteps: 10000000
+  n_demos: 845
+
+smax-10m_vs_11m:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 8000
+  n_timesteps: 20000000
+  n_demos: 937
+
+smax-27m_vs_30m:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 21600
+  n_timesteps: 54000000
+  n_demos: 1924
+
+smax-2s3z:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 4000
+  n_timesteps: 10000000
+  n_demos: 960
+
+smax-3s5z:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 6400
+  n_timesteps: 16000000
+  n_demos: 1581
+
+smax-3s5z_vs_3s6z:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 6400
+  n_timesteps: 16000000
+  n_demos: 1031
+
+smax-3s_vs_5z:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 2400
+  n_timesteps: 6000000
+  n_demos: 1738
+
+smax-6h_vs_8z:
+  policy: MaskedMlpPolicy
+  n_envs: 8
+  n_steps: 400
+  batch_size: 4800
+  n_timesteps: 12000000
+  n_demos: 840
