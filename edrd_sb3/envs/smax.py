@@ -77,19 +77,21 @@ def _compile(map_name: str, env_kwargs: Dict[str, Any]) -> Tuple[Any, Any, Any]:
     agents, n_allies = list(env.agents), env.num_allies
     health_max = env._env.unit_type_health  # noqa: SLF001 - JaxMARL exposes no public accessor
 
-    def observe(state: Any) -> Tuple[Any, Any, Any]:
+    def observe(state: Any) -> Any:
+        """``[obs | mask]`` of every ally, then the world state, as one flat float32 array."""
         obs = env.get_obs(state)
         masks = env.get_avail_actions(state)
-        stacked = jnp.stack([obs[a] for a in agents]).astype(jnp.float32)
-        legal = jnp.stack([masks[a] for a in agents]).astype(jnp.float32)
-        return jnp.concatenate([stacked, legal], axis=1), env.get_world_state(state).astype(jnp.float32), legal
+        stacked = jnp.stack([jnp.concatenate([obs[a], masks[a].astype(jnp.float32)]) for a in agents])
+        return jnp.concatenate([stacked.reshape(-1), env.get_world_state(state)]).astype(jnp.float32)
 
-    def reset(key: Any) -> Tuple[Any, ...]:
+    def reset(key: Any) -> Tuple[Any, Any, Any]:
         key, reset_key = jax.random.split(key)
         _, state = env.reset(reset_key)
         return key, state, observe(state)
 
-    def step(key: Any, state: Any, actions: Any) -> Tuple[Any, ...]:
+    def step(key: Any, state: Any, actions: Any) -> Tuple[Any, Any, Any]:
+        """One env step; the host gets ONE array: observe()'s, then who was alive before the step and
+        the reward, JaxMARL's done, terminated, won, allies alive and the enemies' mean health left."""
         key, step_key = jax.random.split(key)
         alive_before = state.state.unit_alive[:n_allies]
         _, state, rewards, _, _ = env.step_env(step_key, state, {a: actions[i] for i, a in enumerate(agents)})
@@ -98,8 +100,9 @@ def _compile(map_name: str, env_kwargs: Dict[str, Any]) -> Tuple[Any, Any, Any]:
         won = ~enemies_alive.any() & allies_alive.any()
         terminated = ~enemies_alive.any() | ~allies_alive.any()
         enemy_health = inner.unit_health[n_allies:] / health_max[inner.unit_types[n_allies:]]
-        flags = (rewards[agents[0]], inner.done, terminated, won, allies_alive.sum(), enemy_health.mean())
-        return key, state, observe(state), alive_before, flags
+        flags = [rewards[agents[0]], inner.done, terminated, won, allies_alive.sum(), enemy_health.mean()]
+        tail = jnp.concatenate([alive_before.astype(jnp.float32), jnp.stack(flags).astype(jnp.float32)])
+        return key, state, jnp.concatenate([observe(state), tail])
 
     _COMPILED[cache_key] = (env, jax.jit(reset), jax.jit(step))
     return _COMPILED[cache_key]
@@ -134,6 +137,7 @@ class SMAXParallelEnv(ParallelEnv):
         self._state: Any = None
         self._world_state: Optional[np.ndarray] = None
         self._legal = np.ones((len(self.possible_agents), n_actions), dtype=bool)
+        self._world_dim = 0
         self._t = 0
         self.last_episode: Dict[str, float] = {}
 
@@ -153,21 +157,28 @@ class SMAXParallelEnv(ParallelEnv):
             raise RuntimeError("Call reset() before state().")
         return self._world_state
 
-    def _split(self, obs: np.ndarray, legal: np.ndarray) -> Tuple[Dict[str, np.ndarray], Dict[str, np.ndarray]]:
+    def _unpack(self, packed: np.ndarray) -> Tuple[Dict[str, np.ndarray], Dict[str, np.ndarray], np.ndarray]:
+        """Observations and masks per agent from observe()'s array (the world state kept for state()); the rest."""
+        n, row = len(self.possible_agents), self._observation_space.shape[0]
+        obs = packed[: n * row].reshape(n, row)
+        rest = packed[n * row :]
+        self._world_state, rest = rest[: self._world_dim], rest[self._world_dim :]
+        legal = obs[:, self._observation_space.mask_start :]
+        self._legal = legal > 0.5
         observations = {agent: obs[i] for i, agent in enumerate(self.possible_agents)}
         masks = {agent: legal[i].astype(np.int8) for i, agent in enumerate(self.possible_agents)}
-        return observations, masks
+        return observations, masks, rest
 
     def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
         if seed is not None:
             self._key = self._jax.random.PRNGKey(seed)
         self._key, self._state, packed = self._reset(self._key)
-        obs, self._world_state, legal = self._jax.device_get(packed)
-        self._legal = legal > 0.5
+        packed = np.asarray(self._jax.device_get(packed))
+        self._world_dim = len(packed) - len(self.possible_agents) * self._observation_space.shape[0]
         self._t = 0
         self.agents = list(self.possible_agents)
         self.last_episode = {}
-        observations, masks = self._split(obs, legal)
+        observations, masks, _ = self._unpack(packed)
         return observations, {agent: {"action_mask": masks[agent], "active": True} for agent in self.agents}
 
     def step(self, actions: Dict[str, Any]):
@@ -179,16 +190,16 @@ class SMAXParallelEnv(ParallelEnv):
             i = int(illegal[0])
             legal = np.flatnonzero(self._legal[i]).tolist()
             raise ValueError(f"{self.possible_agents[i]} took the illegal action {chosen[i]}; legal now: {legal}.")
-        self._key, self._state, packed, alive_before, flags = self._step(self._key, self._state, chosen)
-        (obs, self._world_state, legal), alive_before, flags = self._jax.device_get((packed, alive_before, flags))
-        reward, done, terminated, won, allies_alive, enemy_health = flags
-        self._legal = legal > 0.5
+        self._key, self._state, packed = self._step(self._key, self._state, chosen)
+        observations, masks, rest = self._unpack(np.asarray(self._jax.device_get(packed)))  # the one copy
+        n = len(self.possible_agents)
+        alive_before = rest[:n] > 0.5
+        reward, done, terminated, won, allies_alive, enemy_health = rest[n:].tolist()
         self._t += 1
         # JaxMARL tests its time limit before counting the step (its episodes run max_steps + 1 steps):
         # the adapter keeps to max_steps itself.
         terminated = bool(terminated)
         done = terminated or bool(done) or self._t >= self.max_steps
-        observations, masks = self._split(obs, legal)
         rewards = {agent: float(reward) for agent in self.possible_agents}
         terminations = {agent: terminated for agent in self.possible_agents}
         truncations = {agent: done and not terminated for agent in self.possible_agents}
