@@ -236,3 +236,18 @@ def test_train_refuses_a_policy_that_ignores_the_mask_and_trains_a_masked_one(tm
     assert not any(os.scandir(tmp_path))  # refused before the run folder exists
     summary = train.main(["--algo", "ppo", *common, "-params", "n_envs:2", "n_steps:16", "batch_size:32", "policy:'MaskedMlpPolicy'"])
     assert summary["run_folder"]
+
+
+@pytest.mark.parametrize("algo, policy", [(PPO, MaskedActorCriticPolicy), (RecurrentPPO, MaskedRecurrentActorCriticPolicy)])
+def test_saved_masked_models_load_with_the_right_algorithm_and_still_mask(tmp_path, algo, policy):
+    from edrd_sb3.sb3.policies import detect_algo, load_model
+
+    venv, _ = make_vec_env(MaskedToyEnv, n_envs=1, seed=0)
+    kwargs = dict(policy_kwargs=dict(lstm_hidden_size=8, net_arch=[16])) if algo is RecurrentPPO else {}
+    algo(policy, venv, n_steps=8, batch_size=16, seed=0, **kwargs).save(tmp_path / "model")
+    assert detect_algo(tmp_path / "model") is algo
+    loaded = load_model(tmp_path / "model")
+    assert isinstance(loaded.policy, policy) and isinstance(loaded.observation_space, MaskedBox)
+    obs = venv.reset()
+    probs = _masked_probabilities(loaded, obs)
+    assert (probs[obs[:, mask_slice(venv.observation_space)] == 0] == 0).all()

@@ -18,6 +18,7 @@ from sb3_contrib.common.recurrent.policies import RecurrentActorCriticPolicy
 from stable_baselines3.common.distributions import Distribution
 from stable_baselines3.common.policies import ActorCriticPolicy
 from stable_baselines3.common.running_mean_std import RunningMeanStd
+from stable_baselines3.common.type_aliases import Schedule
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.envs.action_mask import mask_slice
@@ -104,7 +105,18 @@ class MaskedActorCriticPolicy(ActionMaskMixin, ActorCriticPolicy):
 
 
 class MaskedRecurrentActorCriticPolicy(ActionMaskMixin, RecurrentActorCriticPolicy):
-    """sb3-contrib's ``RecurrentActorCriticPolicy`` (``"MlpLstmPolicy"``) that masks illegal actions (RecurrentPPO)."""
+    """
+    sb3-contrib's ``RecurrentActorCriticPolicy`` (``"MlpLstmPolicy"``) that masks illegal actions
+    (RecurrentPPO). Takes the arguments of ``RecurrentActorCriticPolicy``.
+
+    :param observation_space: observation space (may declare an action mask)
+    :param action_space: action space
+    :param lr_schedule: learning-rate schedule
+    """
+
+    def __init__(self, observation_space: spaces.Space, action_space: spaces.Space, lr_schedule: Schedule, **kwargs: Any):
+        # defined (not inherited) so a saved model names this class: policies.detect_algo reads it
+        super().__init__(observation_space, action_space, lr_schedule, **kwargs)
 
 
 class ActionMaskVecNormalize(VecNormalize):

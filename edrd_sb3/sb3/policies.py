@@ -162,7 +162,7 @@ def detect_algo(path: PathLike) -> Type[BaseAlgorithm]:
     data = read_model_data(path)
     policy_module = str(data.get("policy_class", {}).get("__module__", ""))
     init = re.match(r"<function (\w+)\.__init__", str(data.get("policy_class", {}).get("__init__", "")))
-    recurrent_inits = ("RecurrentActorCriticPolicy", "RecurrentCentralCriticPolicy")
+    recurrent_inits = {"RecurrentActorCriticPolicy"} | {POLICIES[name].partition(":")[2] for name in RECURRENT_POLICIES}
     if "recurrent" in policy_module or (init is not None and init.group(1) in recurrent_inits):
         return algo_class("recurrent_ppo")
     if "clip_range" in data:
