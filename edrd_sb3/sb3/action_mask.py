@@ -122,16 +122,14 @@ class MaskedRecurrentActorCriticPolicy(ActionMaskMixin, RecurrentActorCriticPoli
 class ActionMaskVecNormalize(VecNormalize):
     """``VecNormalize`` that leaves the declared action-mask slice of the observation as it is."""
 
-    def _normalize_obs(self, obs: np.ndarray, obs_rms: RunningMeanStd) -> np.ndarray:
-        normalized = super()._normalize_obs(obs, obs_rms)
+    def _keep_mask(self, transformed: np.ndarray, obs: np.ndarray) -> np.ndarray:
         where = mask_slice(self.observation_space)
         if where is not None:
-            normalized[..., where] = np.asarray(obs)[..., where]
-        return normalized
+            transformed[..., where] = np.asarray(obs)[..., where]
+        return transformed
+
+    def _normalize_obs(self, obs: np.ndarray, obs_rms: RunningMeanStd) -> np.ndarray:
+        return self._keep_mask(super()._normalize_obs(obs, obs_rms), obs)
 
     def _unnormalize_obs(self, obs: np.ndarray, obs_rms: RunningMeanStd) -> np.ndarray:
-        restored = super()._unnormalize_obs(obs, obs_rms)
-        where = mask_slice(self.observation_space)
-        if where is not None:
-            restored[..., where] = np.asarray(obs)[..., where]
-        return restored
+        return self._keep_mask(super()._unnormalize_obs(obs, obs_rms), obs)
