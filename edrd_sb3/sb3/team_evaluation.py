@@ -40,8 +40,9 @@ BEST_VECNORMALIZE_FILE = "best_model_vecnormalize.pkl"
 TEAM_RETURN = "team_return"
 EP_LENGTH = "ep_length"
 RESERVED_KEYS = (TEAM_RETURN, EP_LENGTH)
-# Keys of the final infos that are bookkeeping, not metrics.
-IGNORED_INFO_KEYS = ("TimeLimit.truncated", "terminal_observation", "episode", "team_reward", "reward_share")
+# Keys of the final infos that are bookkeeping, not metrics ("active": whether the first agent was
+# still alive, which KeepDeadAgents and the SMAX env report; an env's metrics say what survived).
+IGNORED_INFO_KEYS = ("TimeLimit.truncated", "terminal_observation", "episode", "team_reward", "reward_share", "active")
 
 
 class EpisodeRecorder(BaseParallelWrapper):
