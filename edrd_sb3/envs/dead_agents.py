@@ -4,7 +4,9 @@ SuperSuit's vectorised envs need every agent at every step. PettingZoo envs drop
 ``env.agents`` once it terminates (a unit killed, a robot crashed), so this wrapper keeps it until
 the episode ends: a zero observation, reward 0, ``info["active"] = False``, its actions ignored.
 The episode ends for everyone when the last living agent's does. Unlike SuperSuit's
-``black_death_v3`` it adds no phantom step to episodes that end by truncation.
+``black_death_v3`` it adds no phantom step to episodes that end by truncation. With an action mask in
+the observation (:mod:`edrd_sb3.envs.action_mask`) the zero observation's mask allows nothing, which
+the masked policies read as "any action" (it is dropped here anyway).
 """
 
 from typing import Any, Dict, Optional, Tuple

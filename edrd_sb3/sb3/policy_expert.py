@@ -22,7 +22,9 @@ class SB3PolicyExpert(Expert):
     split back per agent. Recurrent policies (sb3-contrib ``RecurrentPPO``) keep one LSTM state per
     agent, cleared at every :meth:`reset`. A centralised-critic model (MAPPO) acts on the agents' own
     observations: they are padded with zeros to its observation size (its actor reads only the local
-    part), then normalised with its statistics.
+    part), then normalised with its statistics. Where the observations carry an action mask
+    (:mod:`edrd_sb3.envs.action_mask`) a masked policy (:mod:`edrd_sb3.sb3.action_mask`, or MAPPO's)
+    only ever returns legal actions.
 
     :param model_or_path: a loaded SB3 model or the path of its saved ``.zip``
     :param deterministic: take the policy's most likely action instead of sampling
