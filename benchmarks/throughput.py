@@ -4,6 +4,7 @@
     python benchmarks/throughput.py --algo recurrent_ppo
     python benchmarks/throughput.py --algo mappo      # ppo vs mappo, both on the EDRD reward (--mode)
     python benchmarks/throughput.py --algo rmappo     # recurrent_ppo vs rmappo
+    python benchmarks/throughput.py --env formation-32-0.15 --n-envs 32 --n-steps 48 --n-demos 64
 
 Both models see the same VecEnv chain (make_vec_env -> EDRDRewardWrapper -> algo); the baseline
 uses ``mode="team"`` (the wrapper passes rewards through, the callback trains nothing). With
@@ -31,9 +32,9 @@ from edrd_sb3.sb3.central_critic import CentralCriticPolicy, RecurrentCentralCri
 IPPO_OF = {"mappo": "ppo", "rmappo": "recurrent_ppo"}
 
 
-def build(mode: str, algo: str, n_envs: int, n_steps: int, demos, seed: int):
+def build(env: str, mode: str, algo: str, n_envs: int, n_steps: int, demos, seed: int):
     central = algo in IPPO_OF
-    venv, _ = make_vec_env("spread", n_envs=n_envs, seed=seed, state_info=central)
+    venv, _ = make_vec_env(env, n_envs=n_envs, seed=seed, state_info=central)
     venv = EDRDRewardWrapper(venv, demos, mode=mode)
     if central:
         venv = CentralStateVecEnv(venv)
@@ -52,24 +53,27 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--algo", choices=["ppo", "recurrent_ppo", "mappo", "rmappo"], default="ppo")
     parser.add_argument("--mode", default="edrd", help="reward mode of both models with --algo mappo / rmappo")
-    parser.add_argument("--n-envs", type=int, default=16, help="env copies (slots = 3 x n_envs)")
+    parser.add_argument("--n-envs", type=int, default=16, help="env copies (slots = n_agents x n_envs)")
     parser.add_argument("--n-steps", type=int, default=128)
     parser.add_argument("--chunks", type=int, default=6, help="timed chunks per mode")
     parser.add_argument("--rollouts-per-chunk", type=int, default=3)
     parser.add_argument("--threads", type=int, default=1, help="torch threads")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--env", default="spread", help="registered env")
+    parser.add_argument("--n-demos", type=int, default=1000, help="expert joint steps for the discriminator")
     args = parser.parse_args()
     th.set_num_threads(args.threads)
 
-    demos = collect_demonstrations("spread", 1000, seed=args.seed, progress=False)
+    demos = collect_demonstrations(args.env, args.n_demos, seed=args.seed, progress=False)
     if args.algo in IPPO_OF:  # IPPO vs MAPPO on the same reward
         arms = {IPPO_OF[args.algo]: (args.mode, IPPO_OF[args.algo]), args.algo: (args.mode, args.algo)}
     else:
         arms = {mode: (mode, args.algo) for mode in ("team", "edrd")}
-    models = {name: build(mode, algo, args.n_envs, args.n_steps, demos, args.seed) for name, (mode, algo) in arms.items()}
-    chunk = args.rollouts_per_chunk * args.n_steps * args.n_envs * 3
+    models = {name: build(args.env, mode, algo, args.n_envs, args.n_steps, demos, args.seed) for name, (mode, algo) in arms.items()}
+    slots = next(iter(models.values()))[0].get_env().num_envs
+    chunk = args.rollouts_per_chunk * args.n_steps * slots
     for model, callback in models.values():  # warm-up (first rollout, lazy initialisation)
-        model.learn(args.n_steps * args.n_envs * 3, callback=callback)
+        model.learn(args.n_steps * slots, callback=callback)
     rates = {mode: [] for mode in models}
     for _ in range(args.chunks):
         for mode, (model, callback) in models.items():
@@ -78,7 +82,7 @@ def main() -> None:
             rates[mode].append(chunk / (time.perf_counter() - start))
     base, other = (np.median(rates[name]) for name in arms)
     print(f"command: python {' '.join(sys.argv)}")
-    print(f"algo={args.algo} env=spread slots={args.n_envs * 3} n_steps={args.n_steps} chunk={chunk} steps x {args.chunks} "
+    print(f"algo={args.algo} env={args.env} slots={slots} n_steps={args.n_steps} chunk={chunk} steps x {args.chunks} "
           f"chunks per mode, torch threads={args.threads}")
     for mode in models:
         print(f"  {mode:>13}: median {np.median(rates[mode]):8.0f} steps/s  (chunks: {', '.join(f'{r:.0f}' for r in rates[mode])})")
