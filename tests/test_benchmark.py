@@ -157,6 +157,12 @@ def test_grid_file_and_errors(tmp_path, capsys, monkeypatch):
     assert [v.n_demos for v in demo_grid.variants] == [10, 100, 1000, 10000] and len(demo_grid.cells()) == 12
     assert len(bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", "communication_main.yml")).cells()) == 9
     assert bm.parse_variant("bc500=--bc-epochs 500").args == ("--bc-epochs", "500")
+    table3 = bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", "formation_table3.yml"))
+    methods = {(c.algo, c.reward) for c in table3.cells()}
+    assert methods == {("recurrent_ppo", "team"), ("rmappo", "team"), ("rmappo", "edrd")}  # no IPPO + EDRD
+    assert len(table3.cells()) == 6 * 3 * 3 and bm.grid_from_dict(table3.to_dict()).cells() == table3.cells()
+    with pytest.raises(bm.GridError, match=r"exclude\[0\]"):
+        bm.grid_from_dict({"envs": ["spread"], "exclude": [{"algorithm": "ppo"}]})
     bad = tmp_path / "bad.yml"
     bad.write_text("envs: [spread]\nrewards: [edrd, nonsense]\n")
     monkeypatch.setattr(sys, "argv", ["benchmark", "run", str(bad), "-o", str(tmp_path / "b")])
@@ -265,7 +271,7 @@ def test_report_prints_env_metrics_and_the_grids_published_numbers(tmp_path):
         bm.grid_from_dict({"envs": ["spread"], "reference": {"values": {"spread": {"MAPPO": {"success": "90%"}}}}})
 
 
-@pytest.mark.parametrize("name, cells", [("formation_table3", 72), ("formation_large", 48), ("formation_fig7", 24), ("spread_mappo", 20), ("recurrent_mappo", 24)])
+@pytest.mark.parametrize("name, cells", [("formation_table3", 54), ("formation_large", 36), ("formation_fig7", 24), ("spread_mappo", 20), ("recurrent_mappo", 24)])
 def test_shipped_grids_load_with_zoo_entries_and_the_papers_numbers(name, cells):
     from edrd_sb3.envs.registry import get_env_spec
     from edrd_sb3.zoo import hyperparams as hp

@@ -30,49 +30,67 @@ spread:
 communication:
   n_timesteps: 2000000
 
-# Formation grid world: ppo.yml's rollout lengths and demo counts (recurrent_ppo.yml has no entry).
+# Formation grid world: rollout n_steps = 1.5 x map size (paper Table 7), demo counts from Table 1, and the
+# configuration measured on formation-32-0.15 (docs/results.md#formation-diagnosis-why-success-was-0--2026-12-15):
+# 32 copies (96 slots; the paper used 100 envs), 4 minibatches, 5 epochs, gradient clip 0.5 (paper: 10) and a
+# linearly decaying learning rate. Only 32-0.15 is measured; the larger maps scale batch_size with n_steps.
 formation-32-0.05: &formation32
-  n_envs: 8
+  n_envs: 32
   n_timesteps: 2000000
   n_steps: 48
-  batch_size: 384
+  batch_size: 1152
+  n_epochs: 5
+  max_grad_norm: 0.5
+  learning_rate: lin_3.0e-4
   n_demos: 64
 
 formation-32-0.15: *formation32
 
 formation-64-0.05: &formation64
-  n_envs: 8
+  n_envs: 32
   n_timesteps: 5000000
   n_steps: 96
-  batch_size: 768
+  batch_size: 2304
+  n_epochs: 5
+  max_grad_norm: 0.5
+  learning_rate: lin_3.0e-4
   n_demos: 128
 
 formation-64-0.15: *formation64
 
 formation-128-0.05: &formation128
-  n_envs: 8
+  n_envs: 32
   n_timesteps: 10000000
   n_steps: 192
-  batch_size: 1536
+  batch_size: 4608
+  n_epochs: 5
+  max_grad_norm: 0.5
+  learning_rate: lin_3.0e-4
   n_demos: 256
 
 formation-128-0.15: *formation128
 
 # 256 and 512: budgets not measured here (benchmarks/grids/formation_large.yml is meant for a cluster).
 formation-256-0.05: &formation256
-  n_envs: 8
+  n_envs: 32
   n_timesteps: 20000000
   n_steps: 384
-  batch_size: 3072
+  batch_size: 9216
+  n_epochs: 5
+  max_grad_norm: 0.5
+  learning_rate: lin_3.0e-4
   n_demos: 512
 
 formation-256-0.15: *formation256
 
 formation-512-0.05: &formation512
-  n_envs: 8
+  n_envs: 32
   n_timesteps: 40000000
   n_steps: 768
-  batch_size: 6144
+  batch_size: 18432
+  n_epochs: 5
+  max_grad_norm: 0.5
+  learning_rate: lin_3.0e-4
   n_demos: 1024
 
 formation-512-0.15: *formation512

@@ -4,7 +4,7 @@
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_fig7.yml -o bench/formation_fig7 --jobs 2
 #   python -m edrd_sb3.benchmark report bench/formation_fig7
 envs: [formation-64-0.15]
-algos: [mappo]
+algos: [rmappo]   # the paper's MAPPO-GRU (feed-forward learners never reach the goal: docs/results.md#formation)
 rewards: [edrd, team]
 seeds: [0, 1, 2]
 train_args: [--verbose, "0", --save-freq, "500000"]

@@ -2,8 +2,10 @@
 # budgets are 20M/40M steps, not measured here: time one cell before submitting the grid).
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_large.yml -o bench/formation_large --ray-address auto --storage-path /shared/bench
 envs: [formation-256-0.05, formation-256-0.15, formation-512-0.05, formation-512-0.15]
-algos: [ppo, mappo]
+algos: [recurrent_ppo, rmappo]   # as formation_table3.yml: IPPO, MAPPO and EDRD (on MAPPO) with a recurrent layer
 rewards: [edrd, team]
+exclude:
+  - {algo: recurrent_ppo, reward: edrd}
 seeds: [0, 1, 2]
 train_args: [--verbose, "0", --save-freq, "1000000"]
 reference:

@@ -1,14 +1,18 @@
-# Paper Table 3 on 32, 64 and 128 (both densities): EDRD and IPPO (the team reward), 3 seeds each, the
-# zoo budgets, final model scored on 100 held-out maps (the formation envs evaluate on map_pool=eval).
-# ppo + team is the paper's IPPO, mappo + team its MAPPO, mappo + edrd its EDRD (built on MAPPO).
+# Paper Table 3 on 32, 64 and 128 (both densities): EDRD, IPPO and MAPPO, 3 seeds each, the zoo budgets,
+# final model scored on 100 held-out maps (the formation envs evaluate on map_pool=eval). The learners are
+# the recurrent ones, as in the paper (GRU 64; an LSTM 64 here): recurrent_ppo + team is the paper's IPPO,
+# rmappo + team its MAPPO, rmappo + edrd its EDRD (built on MAPPO). Feed-forward PPO/MAPPO never reach the
+# goal here (docs/results.md#formation-diagnosis-why-success-was-0--2026-12-15).
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_table3.yml -o bench/formation_table3 --jobs 2
 #   python -m edrd_sb3.benchmark report bench/formation_table3
 # The paper's own numbers (EDRD "Ours", IPPO, MAPPO; success as a fraction, makespan in steps) are
 # printed beside ours by `report`. Metric names are those of the env's info: success, makespan,
 # formation_loss, mean_step_reward.
 envs: [formation-32-0.05, formation-32-0.15, formation-64-0.05, formation-64-0.15, formation-128-0.05, formation-128-0.15]
-algos: [ppo, mappo]
+algos: [recurrent_ppo, rmappo]
 rewards: [edrd, team]
+exclude:
+  - {algo: recurrent_ppo, reward: edrd}   # the paper's EDRD is built on MAPPO
 seeds: [0, 1, 2]
 train_args: [--verbose, "0", --save-freq, "500000"]
 reference:

@@ -33,7 +33,8 @@ from edrd_sb3.zoo.runs import RunPaths, run_ids
 CELL_STATE = "cell.yml"
 GRID_FILE = "grid.yml"
 TRAIN_LOG = "train.log"
-GRID_KEYS = ("envs", "algos", "rewards", "seeds", "variants", "train_args", "reference")
+GRID_KEYS = ("envs", "algos", "rewards", "seeds", "variants", "exclude", "train_args", "reference")
+EXCLUDE_KEYS = ("env", "algo", "reward", "variant", "seed")
 
 
 class GridError(ValueError):
@@ -101,6 +102,9 @@ class Grid:
     The grid: every combination of ``envs``, ``algos``, ``rewards``, ``variants`` (restricted by a
     variant's ``rewards``) and ``seeds``.
 
+    :param exclude: combinations to leave out, each a mapping of some of ``env``, ``algo``, ``reward``,
+        ``variant``, ``seed`` (e.g. ``{"algo": "recurrent_ppo", "reward": "edrd"}``); a cell matching
+        every key of one entry is not run
     :param train_args: extra train arguments of every cell (e.g. ``["-n", "2000000"]``)
     :param reference: published numbers that ``report`` prints beside the measured ones:
         ``{"source": "paper Table 3", "values": {env: {method: {metric: value}}}}``
@@ -113,6 +117,7 @@ class Grid:
     variants: Sequence[Variant] = (Variant(),)
     train_args: Sequence[str] = ()
     reference: Optional[Mapping[str, Any]] = None
+    exclude: Sequence[Mapping[str, Any]] = ()
 
     def __post_init__(self) -> None:
         if not self.envs:
@@ -124,6 +129,18 @@ class Grid:
         names = [v.name for v in self.variants]
         if len(set(names)) != len(names):
             raise GridError(f"Variant names must be unique, got {names}.")
+        for i, entry in enumerate(self.exclude):
+            bad = sorted(set(entry) - set(EXCLUDE_KEYS)) if isinstance(entry, Mapping) else ["(not a mapping)"]
+            if bad or not entry:
+                raise GridError(f"exclude[{i}] = {entry!r}: use a mapping of some of {', '.join(EXCLUDE_KEYS)}.")
+
+    def excluded(self, cell: "Cell") -> bool:
+        """Whether ``cell`` matches every key of one ``exclude`` entry."""
+        fields = {"env": cell.env, "algo": cell.algo, "reward": cell.reward, "variant": cell.variant.name, "seed": cell.seed}
+        return any(
+            all(str(fields[k]) == str(hp.canonical_algo(v) if k == "algo" else v) for k, v in entry.items())
+            for entry in self.exclude
+        )
 
     def cells(self) -> List[Cell]:
         """Every cell, seed by seed: a grid stopped part-way holds whole seeds of every configuration."""
@@ -135,7 +152,9 @@ class Grid:
                         for variant in self.variants:
                             if variant.rewards is not None and reward not in variant.rewards:
                                 continue
-                            cells.append(Cell(env, hp.canonical_algo(algo), reward, variant, int(seed)))
+                            cell = Cell(env, hp.canonical_algo(algo), reward, variant, int(seed))
+                            if not self.excluded(cell):
+                                cells.append(cell)
         return cells
 
     def to_dict(self) -> Dict[str, Any]:
@@ -145,6 +164,7 @@ class Grid:
             "variants": [
                 {k: v for k, v in dataclasses.asdict(variant).items() if v is not None} for variant in self.variants
             ],
+            **({"exclude": [dict(e) for e in self.exclude]} if self.exclude else {}),
             **({"reference": dict(self.reference)} if self.reference else {}),
         }
 
@@ -202,6 +222,7 @@ def grid_from_dict(data: Mapping[str, Any], source: str = "grid") -> Grid:
         variants=variants,
         train_args=_as_args(data.get("train_args"), f"train_args in {source}"),
         reference=_reference(data.get("reference"), source),
+        exclude=list(data.get("exclude") or []),
     )
 
 
