@@ -51,6 +51,8 @@ def make_parser() -> argparse.ArgumentParser:
     report.add_argument("-o", "--output", default=None, help="where to write (default: the benchmark folder)")
     report.add_argument("--reps", type=int, default=10_000, help="bootstrap replications")
     report.add_argument("--no-plots", action="store_true", help="tables only")
+    report.add_argument("--curve-metric", nargs="+", default=[], metavar="METRIC",
+                        help="also plot these env metrics' learning curves, e.g. success formation_loss")
 
     archive = sub.add_parser("archive", help="copy a benchmark folder's summaries and curves (no models) to commit them")
     archive.add_argument("bench", help="benchmark folder")
@@ -114,7 +116,8 @@ def main(argv: Optional[Sequence[str]] = None) -> Any:
     if args.command == "report":
         from edrd_sb3.zoo.report import write_report
 
-        report = write_report(args.bench, args.output, reps=args.reps, plots=not args.no_plots, argv=argv)
+        report = write_report(args.bench, args.output, reps=args.reps, plots=not args.no_plots, argv=argv,
+                              curve_metrics=args.curve_metric)
         print(report["markdown"])
         files = report["files"]
         print(f"Wrote {files['csv']}, {files['markdown']}" + "".join(f", {p}" for p in files["plots"]))

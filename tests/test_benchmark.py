@@ -101,7 +101,8 @@ def fake_run(bench, cell, final, curve):
                "final_mean_team_return": final, "final_std_team_return": 1.0, "interrupted": None, "wall_time_s": 10.0,
                "final_metrics": {"collisions": {"mean": 0.5, "std": 0.1}}}
     open(paths.summary, "w").write(yaml.safe_dump(summary))
-    np.savez(paths.evaluations, timesteps=np.array([500, 1000]), results=np.array([[curve, curve], [final, final]]))
+    np.savez(paths.evaluations, timesteps=np.array([500, 1000]), results=np.array([[curve, curve], [final, final]]),
+             metric_collisions=np.array([[0.6, 0.6], [0.5, 0.5]]))
     bm.write_state(bench, cell, "done")
 
 
@@ -125,6 +126,8 @@ def test_report_statistics_on_a_fixture(tmp_path):
     assert "| team | 3 (0,1,2) | -41.00" in result["markdown"] and "| 1.00 [1.00, 1.00] |" in result["markdown"]
     assert "| edrd + n10 | 3 (0,1,2) | -31.00" in result["markdown"]
     assert os.path.isfile(os.path.join(bench, "demo_count_spread_ppo.png"))
+    out = benchmark.main(["report", bench, "-o", str(tmp_path / "m"), "--reps", "200", "--curve-metric", "collisions"])
+    assert os.path.join(str(tmp_path / "m"), "curves_spread_ppo_collisions.png") in out["files"]["plots"]
 
 
 def test_archive_keeps_the_table_and_merges_with_new_seeds(tmp_path, capsys):

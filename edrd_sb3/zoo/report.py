@@ -232,9 +232,9 @@ def metric_table(
     return lines + [""]
 
 
-def _curve_matrix(runs: Sequence[Run]) -> Tuple[np.ndarray, np.ndarray]:
-    """Timesteps shared by the runs' evaluations and the per-run mean returns there, [n_runs, n_t]."""
-    curves = [r.curve for r in runs if r.curve and len(r.curve.get("timesteps", [])) > 0]
+def _curve_matrix(runs: Sequence[Run], key: str = "results") -> Tuple[np.ndarray, np.ndarray]:
+    """Timesteps shared by the runs' evaluations and the per-run means of ``key`` there, [n_runs, n_t]."""
+    curves = [r.curve for r in runs if r.curve and len(r.curve.get("timesteps", [])) > 0 and key in r.curve]
     if not curves:
         return np.zeros(0), np.zeros((0, 0))
     common = curves[0]["timesteps"]
@@ -243,36 +243,41 @@ def _curve_matrix(runs: Sequence[Run]) -> Tuple[np.ndarray, np.ndarray]:
     rows = []
     for c in curves:
         index = {int(t): i for i, t in enumerate(c["timesteps"])}
-        rows.append([float(np.mean(c["results"][index[int(t)]])) for t in common])
+        rows.append([float(np.mean(c[key][index[int(t)]])) for t in common])
     return np.asarray(common), np.asarray(rows)
 
 
-def plot_learning_curves(runs: Sequence[Run], out_dir: str, reps: int = 2_000) -> List[str]:
+def plot_learning_curves(runs: Sequence[Run], out_dir: str, reps: int = 2_000, metric: Optional[str] = None) -> List[str]:
     """``curves_<env>_<algo>.png``: mean ± 95% bootstrap CI over seeds of the periodic evaluations, the
-    final evaluation marked at the end (mean ± CI over seeds). Returns the files written."""
+    final evaluation marked at the end (mean ± CI over seeds). With ``metric`` (an env metric such as
+    ``success``) that metric instead of the team return, in ``curves_<env>_<algo>_<metric>.png``.
+    Returns the files written."""
     plt = _pyplot()
+    key, final_key = ("results", "final_mean_team_return") if metric is None else (f"metric_{metric}", f"final_mean_{metric}")
     written = []
     for (env, algo), methods in _groups(runs).items():
         fig, ax = plt.subplots(figsize=(7, 4.5))
         for i, (method, rs) in enumerate(methods.items()):
             colour = f"C{i}"
-            timesteps, matrix = _curve_matrix(rs)
+            timesteps, matrix = _curve_matrix(rs, key)
             if len(timesteps):
                 point, ci = _interval_estimates({method: matrix[:, None, :]}, lambda x: np.mean(x, axis=0)[0], reps)
                 ax.plot(timesteps, point[method], color=colour, label=f"{method} (n={len(matrix)})")
                 ax.fill_between(timesteps, ci[method][0], ci[method][1], color=colour, alpha=0.2)
-            final = np.array([r.row["final_mean_team_return"] for r in rs], dtype=np.float64)
+            final = np.array([r.row.get(final_key) for r in rs if r.row.get(final_key) is not None], dtype=np.float64)
+            if not len(final):
+                continue
             x = float(np.mean([r.row["timesteps"] for r in rs]))
             point, ci = _interval_estimates({method: final[:, None]}, lambda s: np.array([np.mean(s)]), reps)
             ax.errorbar([x], point[method], yerr=[[point[method][0] - ci[method][0, 0]], [ci[method][1, 0] - point[method][0]]],
                         fmt="*", color=colour, markersize=10, capsize=3,
                         label=None if len(timesteps) else f"{method} (n={len(final)})")
         ax.set_xlabel("timesteps")
-        ax.set_ylabel("true team return")
+        ax.set_ylabel("true team return" if metric is None else metric)
         ax.set_title(f"{env} ({algo}): mean ± 95% CI over seeds; * final evaluation")
         ax.legend(fontsize=8)
         fig.tight_layout()
-        path = os.path.join(out_dir, f"curves_{env}_{algo}.png")
+        path = os.path.join(out_dir, f"curves_{env}_{algo}{'' if metric is None else '_' + metric}.png")
         fig.savefig(path, dpi=120)
         plt.close(fig)
         written.append(path)
@@ -320,12 +325,13 @@ def _pyplot() -> Any:
 
 
 def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None, reps: int = 10_000, plots: bool = True,
-                 argv: Sequence[str] = ()) -> Dict[str, Any]:
+                 argv: Sequence[str] = (), curve_metrics: Sequence[str] = ()) -> Dict[str, Any]:
     """
     Write ``runs.csv``, ``report.md`` and the PNGs into ``out_dir`` (default: the first benchmark folder).
 
     :param bench: a benchmark folder, or several whose runs make one table (the first one's
         ``grid.yml`` gives the reference values)
+    :param curve_metrics: env metrics (e.g. ``success``) to plot learning curves of, besides the return
     :return: the files written and the runs found
     """
     from edrd_sb3.core.atomic import atomic_write_text
@@ -343,7 +349,11 @@ def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None
     markdown = markdown_tables(runs, command, git_commit(), reps=reps, reference_values=grid.get("reference"))
     files = {"csv": write_csv(os.path.join(out_dir, "runs.csv"), runs), "markdown": os.path.join(out_dir, "report.md")}
     atomic_write_text(files["markdown"], markdown + "\n")
-    files["plots"] = plot_learning_curves(runs, out_dir) + plot_demo_count(runs, out_dir) if plots else []
+    files["plots"] = (
+        plot_learning_curves(runs, out_dir)
+        + [p for m in curve_metrics for p in plot_learning_curves(runs, out_dir, metric=m)]
+        + plot_demo_count(runs, out_dir)
+    ) if plots else []
     return {"files": files, "runs": runs, "markdown": markdown}
 
 
