@@ -1,0 +1,20 @@
+algo: mappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 28.676666666666673
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_rnn/formation-32-0.15-mappo-team-stable-s0/mappo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-15T17:37:56Z'
+variant: stable
+variant_args:
+- -params
+- n_envs:32
+- batch_size:1152
+- n_epochs:5
+- max_grad_norm:0.5
+- learning_rate:lin_3e-4
+wall_time_s: 151.3

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 8.993333333333334
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_park/formation-32-0.15-ppo-edrd-s0/ppo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-15T15:55:03Z'
+variant: default
+variant_args: []
+wall_time_s: 374.4

@@ -1,0 +1,22 @@
+algo: ppo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 8.640000000000004
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_view/formation-32-0.15-ppo-edrd-stable_view19-s0/ppo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-15T16:24:46Z'
+variant: stable_view19
+variant_args:
+- -params
+- n_envs:32
+- batch_size:1152
+- n_epochs:5
+- max_grad_norm:0.5
+- learning_rate:lin_3e-4
+- --env-kwargs
+- view_size:19
+wall_time_s: 311.2

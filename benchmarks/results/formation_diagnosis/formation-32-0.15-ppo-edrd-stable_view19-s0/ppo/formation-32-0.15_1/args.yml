@@ -1,0 +1,45 @@
+agent_types: null
+algo: ppo
+bc_epochs: null
+conf_file: null
+continues_run: null
+demos: null
+device: auto
+env: formation-32-0.15
+env_kwargs:
+- view_size:19
+env_kwargs_items:
+- view_size:19
+eval_episodes: 10
+eval_freq: 100000
+expert: null
+final_eval_episodes: 100
+hyperparams:
+- n_envs:32
+- batch_size:1152
+- n_epochs:5
+- max_grad_norm:0.5
+- learning_rate:lin_3e-4
+imports: []
+log_folder: /work/bench/formation_view/formation-32-0.15-ppo-edrd-stable_view19-s0
+min_return: null
+n_envs: null
+n_evaluations: 10
+n_startup_trials: 5
+n_timesteps: null
+n_trials: 20
+num_cpus: 0
+num_threads: 1
+optimize_hyperparameters: false
+progress: false
+pruner: median
+reward: edrd
+sampler: tpe
+save_freq: 500000
+seed: 0
+storage: null
+study_name: null
+tensorboard_log: null
+top_frac: null
+trained_agent: null
+verbose: 0

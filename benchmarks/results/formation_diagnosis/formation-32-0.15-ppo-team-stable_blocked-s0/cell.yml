@@ -1,0 +1,22 @@
+algo: ppo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 17.58333333333333
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_stable/formation-32-0.15-ppo-team-stable_blocked-s0/ppo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-15T16:14:59Z'
+variant: stable_blocked
+variant_args:
+- -params
+- n_envs:32
+- batch_size:1152
+- n_epochs:5
+- max_grad_norm:0.5
+- learning_rate:lin_3e-4
+- --env-kwargs
+- end_on_collision:False
+wall_time_s: 150.3

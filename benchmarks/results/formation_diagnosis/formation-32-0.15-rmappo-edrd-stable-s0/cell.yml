@@ -1,0 +1,20 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 27.240000000000006
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_rnn/formation-32-0.15-rmappo-edrd-stable-s0/rmappo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-15T17:02:26Z'
+variant: stable
+variant_args:
+- -params
+- n_envs:32
+- batch_size:1152
+- n_epochs:5
+- max_grad_norm:0.5
+- learning_rate:lin_3e-4
+wall_time_s: 1397.9
