@@ -485,10 +485,9 @@ def run_local(
     jobs = max(1, jobs or os.cpu_count() or 1)
     bar = _progress(len(cells) - len(result.pending), len(result.skipped), progress)
     with bar, ThreadPoolExecutor(max_workers=jobs) as pool:
-        futures = {}
-        for cell in todo:
+        for cell in todo:  # all marked before any starts, so the states never lag behind the pool
             write_state(bench, cell, "queued", executor="local")
-            futures[pool.submit(_run_local, bench, cell, grid.train_args, env)] = cell
+        futures = {pool.submit(_run_local, bench, cell, grid.train_args, env): cell for cell in todo}
         running = set(futures)
         while running:
             finished, running = wait(running, return_when=FIRST_COMPLETED)
