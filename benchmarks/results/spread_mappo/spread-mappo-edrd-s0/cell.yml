@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 2
+env: spread
+executor: local
+final_mean_team_return: -20.547688551889895
+n_demos: null
+reward: edrd
+run_folder: /work/bench/spread_mappo/spread-mappo-edrd-s0/mappo/spread_2
+seed: 0
+status: done
+updated: '2026-12-15T16:47:49Z'
+variant: default
+variant_args: []
+wall_time_s: 949.1

@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -21.765536187410024
+n_demos: null
+reward: edrd
+run_folder: /work/bench/spread_mappo/spread-mappo-edrd-s1/mappo/spread_1
+seed: 1
+status: done
+updated: '2026-12-15T17:19:03Z'
+variant: default
+variant_args: []
+wall_time_s: 930.3

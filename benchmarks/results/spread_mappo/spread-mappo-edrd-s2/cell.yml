@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -20.481234226721867
+n_demos: null
+reward: edrd
+run_folder: /work/bench/spread_mappo/spread-mappo-edrd-s2/mappo/spread_1
+seed: 2
+status: done
+updated: '2026-12-15T17:49:55Z'
+variant: default
+variant_args: []
+wall_time_s: 950.8

@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 2
+env: spread
+executor: local
+final_mean_team_return: -38.022535821760904
+n_demos: null
+reward: team
+run_folder: /work/bench/spread_mappo/spread-mappo-team-s0/mappo/spread_2
+seed: 0
+status: done
+updated: '2026-12-15T17:03:27Z'
+variant: default
+variant_args: []
+wall_time_s: 932.7

@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -41.08250730194072
+n_demos: null
+reward: team
+run_folder: /work/bench/spread_mappo/spread-mappo-team-s1/mappo/spread_1
+seed: 1
+status: done
+updated: '2026-12-15T17:33:58Z'
+variant: default
+variant_args: []
+wall_time_s: 889.8

@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -19.918729698732555
+n_demos: null
+reward: team
+run_folder: /work/bench/spread_mappo/spread-mappo-team-s2/mappo/spread_1
+seed: 2
+status: done
+updated: '2026-12-15T18:07:12Z'
+variant: default
+variant_args: []
+wall_time_s: 1032.3
