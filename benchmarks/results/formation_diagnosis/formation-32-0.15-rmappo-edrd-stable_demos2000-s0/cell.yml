@@ -1,0 +1,21 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 34.04666666666667
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_rnn2/formation-32-0.15-rmappo-edrd-stable_demos2000-s0/rmappo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-15T18:19:13Z'
+variant: stable_demos2000
+variant_args:
+- -params
+- n_envs:32
+- batch_size:1152
+- n_epochs:5
+- max_grad_norm:0.5
+- learning_rate:lin_3e-4
+- n_demos:2000
+wall_time_s: 1556.9
