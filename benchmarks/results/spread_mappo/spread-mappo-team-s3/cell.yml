@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -38.968345720105596
+n_demos: null
+reward: team
+run_folder: /work/bench/spread_mappo/spread-mappo-team-s3/mappo/spread_1
+seed: 3
+status: done
+updated: '2026-12-15T18:25:30Z'
+variant: default
+variant_args: []
+wall_time_s: 902.6
