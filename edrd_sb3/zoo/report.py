@@ -44,6 +44,11 @@ def method_label(reward: str, variant: str) -> str:
     return reward if variant in ("", "default", None) else f"{reward} + {variant}"
 
 
+def _run_order(run: Run) -> Tuple[str, str, str, int]:
+    """Rows and curves by env, algo, method, then seed."""
+    return str(run.row["env"]), str(run.row["algo"]), run.method, int(run.row["seed"] or 0)
+
+
 def find_runs(bench: str) -> List[Run]:
     """Every finished run under ``bench`` (a benchmark folder or any folder of run folders), sorted."""
     runs = []
@@ -71,7 +76,7 @@ def find_runs(bench: str) -> List[Run]:
             row[f"final_mean_{name}"] = stats.get("mean")
             row[f"final_std_{name}"] = stats.get("std")
         runs.append(Run(row, load_curve(RunPaths(folder, str(row["env"])).evaluations)))
-    runs.sort(key=lambda r: (str(r.row["env"]), str(r.row["algo"]), r.method, int(r.row["seed"] or 0)))
+    runs.sort(key=_run_order)
     return runs
 
 
@@ -96,7 +101,7 @@ def find_runs_in(benches: Sequence[str]) -> List[Run]:
                 )
             seen[key] = run.row["run_folder"]
             runs.append(run)
-    runs.sort(key=lambda r: (str(r.row["env"]), str(r.row["algo"]), r.method, int(r.row["seed"] or 0)))
+    runs.sort(key=_run_order)
     return runs
 
 
