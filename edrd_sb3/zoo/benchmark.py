@@ -26,7 +26,6 @@ import yaml
 
 from edrd_sb3.core.atomic import atomic_path, atomic_write_text
 from edrd_sb3.sb3.reward_wrapper import REWARD_MODES
-from edrd_sb3.sb3.team_evaluation import EVALUATIONS_FILE
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.zoo.runs import RunPaths, run_ids
 
@@ -377,9 +376,6 @@ def save_grid(bench: str, grid: Grid) -> None:
     atomic_write_text(os.path.join(bench, GRID_FILE), hp.dump_yaml(grid.to_dict()))
 
 
-ARCHIVED_RUN_FILES = ("summary.yml", "args.yml", "config.yml", "command.txt")
-
-
 def finished_run_folders(bench: str) -> List[str]:
     """Every run folder under ``bench`` whose ``summary.yml`` says the run finished (sorted)."""
     found = []
@@ -417,10 +413,10 @@ def archive_benchmark(bench: str, dest: str) -> List[str]:
     archived = []
     for folder in runs:
         relative = os.path.relpath(folder, bench)
-        names = [*ARCHIVED_RUN_FILES, EVALUATIONS_FILE]
-        for name in names:
-            if os.path.isfile(os.path.join(folder, name)):
-                _copy_atomic(os.path.join(folder, name), os.path.join(dest, relative, name))
+        paths = RunPaths(folder, "")  # run-folder file names come from zoo/runs.py, the one owner
+        for source in (paths.summary, paths.args, paths.config, paths.command, paths.evaluations):
+            if os.path.isfile(source):
+                _copy_atomic(source, os.path.join(dest, relative, os.path.basename(source)))
         cell_state = os.path.join(os.path.dirname(os.path.dirname(folder)), CELL_STATE)
         if os.path.isfile(cell_state):
             _copy_atomic(cell_state, os.path.join(dest, os.path.dirname(os.path.dirname(relative)), CELL_STATE))
