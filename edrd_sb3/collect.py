@@ -6,7 +6,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from edrd_sb3.data.demonstrations import save_demonstrations
-from edrd_sb3.data.recorder import collect_demonstrations
+from edrd_sb3.data.recorder import collect_demonstrations, successful_note
 from edrd_sb3.envs.registry import get_env_spec, import_env_modules
 from edrd_sb3.zoo.parsing import parse_key_values
 from edrd_sb3.zoo.errors import run_cli
@@ -32,6 +32,10 @@ def make_parser() -> argparse.ArgumentParser:
     parser.add_argument("--stochastic", action="store_true", help="sample the --expert policy instead of its mode")
     parser.add_argument("--min-return", type=float, default=None, help="drop episodes with a lower team return")
     parser.add_argument("--top-frac", type=float, default=None, help="keep only this fraction of best episodes")
+    parser.add_argument(
+        "--all-episodes", action="store_true",
+        help="keep failed episodes too (an env with a success metric, e.g. SMAX's battle_won, keeps only successful ones)",
+    )
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     return parser
@@ -57,6 +61,7 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
         seed=args.seed,
         min_return=args.min_return,
         top_frac=args.top_frac,
+        successful_only=False if args.all_episodes else None,
         progress=not args.no_progress,
         expert_kind=kind,
     )
@@ -65,7 +70,7 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     print(
         f"Saved {len(demos)} demonstrations from {len(returns)} episodes to {path} "
         f"(team return of kept episodes {np.mean(returns):.2f} +- {np.std(returns):.2f}; "
-        f"{demos.meta['n_episodes_run']} episodes run)."
+        f"{demos.meta['n_episodes_run']} episodes run{successful_note(demos.meta)})."
     )
 
 

@@ -1,5 +1,6 @@
 """Demonstrations: round trip, validation against envs, every bad-input error, collection filters."""
 
+import dataclasses
 import json
 
 import numpy as np
@@ -9,6 +10,8 @@ from edrd_sb3 import collect_demonstrations, load_demonstrations, make_vec_env, 
 from edrd_sb3.collect import main as collect_main
 from edrd_sb3.data.recorder import select_episodes
 from edrd_sb3.data.demonstrations import DemonstrationError, Demonstrations
+from edrd_sb3.envs.registry import EnvSpec, get_env_spec, make_parallel_env, register_env
+from edrd_sb3.experts import CommunicationExpert
 
 from conftest import make_demos
 
@@ -117,6 +120,8 @@ def test_episode_filters():
     assert select_episodes(returns, None, 0.5) == [0, 2]
     with pytest.raises(ValueError, match="top_frac"):
         select_episodes(returns, None, 1.5)
+    assert select_episodes(returns, None, None, successful=[False, True, True, True]) == [1, 2, 3]
+    assert select_episodes(returns, None, 0.5, successful=[False, True, True, True]) == [2, 3]
 
 
 def test_collect_keeps_only_good_episodes():
@@ -151,3 +156,37 @@ def test_collect_cli_with_a_saved_sb3_policy(tmp_path, capsys):
 def test_collect_without_an_expert_says_what_to_do(team_env_factory):
     with pytest.raises(ValueError, match="no built-in expert"):
         collect_demonstrations(team_env_factory, 10, progress=False)
+
+
+class _IdleOnOddSeeds(CommunicationExpert):
+    """The scripted expert on even seeds; on odd ones every agent idles (action 0), so the listener never arrives."""
+
+    def reset(self, env, observations, seed=None):
+        super().reset(env, observations, seed)
+        self.idle = seed is not None and seed % 2 == 1
+
+    def act(self, observations):
+        actions = super().act(observations)
+        return {agent: 0 for agent in actions} if self.idle else actions
+
+
+def test_an_env_with_a_success_metric_keeps_only_successful_episodes():
+    spec = get_env_spec("communication")
+    register_env(dataclasses.replace(spec, name="communication-success-test", success_metric="reached"), overwrite=True)
+    env = make_parallel_env("communication-success-test")
+    kept = collect_demonstrations("communication-success-test", 60, expert=_IdleOnOddSeeds(env), seed=0, progress=False)
+    # Episodes 0, 2, 4 (seeds 0, 2, 4) reach the goal, 1 and 3 idle: 3 episodes of 25 steps kept of 5 run.
+    assert kept.meta["n_episodes_run"] == 5 and len(kept.meta["episode_returns"]) == 3
+    assert kept.meta["filter"]["successful_only"] == "reached" and kept.meta["success_rate_all_episodes"] == 0.6
+    everything = collect_demonstrations(
+        "communication-success-test", 60, expert=_IdleOnOddSeeds(env), seed=0, progress=False, successful_only=False
+    )
+    assert everything.meta["n_episodes_run"] == 3 and everything.meta["filter"]["successful_only"] is None
+    assert everything.meta["episode_returns"][1] < min(kept.meta["episode_returns"])  # the idle episode was kept
+    np.testing.assert_array_equal(kept.obs[:25], everything.obs[:25])  # both start with episode 0
+    np.testing.assert_array_equal(kept.obs[25:50], collect_demonstrations(
+        "communication-success-test", 50, expert=_IdleOnOddSeeds(env), seed=2, progress=False).obs[:25])
+    with pytest.raises(ValueError, match="success_metric"):
+        collect_demonstrations("spread", 10, successful_only=True, progress=False)
+    with pytest.raises(ValueError, match="episode_metrics"):
+        EnvSpec("no-metrics", spec.factory, success_metric="reached")

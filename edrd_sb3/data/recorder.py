@@ -44,11 +44,27 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int]) -> Dict[str, Any]
     return {"obs": np.stack(obs_rows), "actions": np.stack(act_rows), "return": team_return, "infos": infos}
 
 
-def select_episodes(returns: Sequence[float], min_return: Optional[float], top_frac: Optional[float]) -> List[int]:
-    """Indices of the episodes kept by the filters (paper §5.1: low-return episodes are dropped)."""
+def episode_succeeded(metrics: Dict[str, float], success_metric: str) -> bool:
+    """Whether the metrics of an episode that just ended count it as a success."""
+    if success_metric not in metrics:
+        raise ValueError(f"The env's success_metric {success_metric!r} is not among its episode metrics {sorted(metrics)}.")
+    return bool(metrics[success_metric])
+
+
+def select_episodes(
+    returns: Sequence[float],
+    min_return: Optional[float],
+    top_frac: Optional[float],
+    successful: Optional[Sequence[bool]] = None,
+) -> List[int]:
+    """Indices of the episodes kept by the filters (paper §5.1: low-return episodes are dropped;
+    ``successful``, one flag per episode, drops the failed ones first)."""
     if top_frac is not None and not 0.0 < top_frac <= 1.0:
         raise ValueError(f"top_frac must be in (0, 1], got {top_frac}.")
-    kept = [i for i, r in enumerate(returns) if min_return is None or r >= min_return]
+    kept = [
+        i for i, r in enumerate(returns)
+        if (min_return is None or r >= min_return) and (successful is None or successful[i])
+    ]
     if top_frac is not None and kept:
         n_keep = max(1, math.ceil(top_frac * len(returns)))
         kept = sorted(sorted(kept, key=lambda i: returns[i], reverse=True)[:n_keep])
@@ -66,6 +82,7 @@ def collect_demonstrations(
     max_episodes: int = 100_000,
     progress: bool = True,
     expert_kind: Optional[str] = None,
+    successful_only: Optional[bool] = None,
 ) -> Demonstrations:
     """
     Run ``expert`` until ``n_demos`` joint steps from episodes that pass the filters are gathered.
@@ -77,11 +94,19 @@ def collect_demonstrations(
     :param min_return: drop episodes whose team return is below this
     :param top_frac: keep only this fraction of the best episodes (by team return)
     :param max_episodes: give up (with an error) after that many episodes
+    :param successful_only: keep only episodes that the env's ``success_metric`` counts as successful
+        (e.g. won SMAX battles); ``None``: whenever the env declares such a metric
     """
     if n_demos < 1:
         raise ValueError(f"n_demos must be at least 1, got {n_demos}.")
     par_env = make_parallel_env(env, env_kwargs)
     spec = env_spec_or_none(env)
+    success_metric = spec.success_metric if spec is not None else None
+    if successful_only and success_metric is None:
+        raise ValueError("successful_only=True needs an env registered with a success_metric (EnvSpec(success_metric=...)).")
+    if successful_only is False:
+        success_metric = None
+    successful: Optional[List[bool]] = [] if success_metric is not None else None
     if expert is None:
         if spec is None or spec.expert is None:
             raise ValueError(
@@ -97,10 +122,13 @@ def collect_demonstrations(
         if len(episodes) >= max_episodes:
             raise RuntimeError(
                 f"Only {sum(len(episodes[i]['obs']) for i in kept)} of {n_demos} steps passed the filters after "
-                f"{max_episodes} episodes: loosen --min-return / --top-frac."
+                f"{max_episodes} episodes: loosen --min-return / --top-frac"
+                + (f", or keep episodes without {success_metric!r} with --all-episodes." if successful is not None else ".")
             )
         episodes.append(run_episode(par_env, expert, seed + len(episodes)))
-        kept = select_episodes([ep["return"] for ep in episodes], min_return, top_frac)
+        if successful is not None:
+            successful.append(episode_succeeded(spec.episode_metrics(par_env), success_metric))
+        kept = select_episodes([ep["return"] for ep in episodes], min_return, top_frac, successful)
         bar.n = min(n_demos, sum(len(episodes[i]["obs"]) for i in kept))
         bar.refresh()
     bar.close()
@@ -127,7 +155,15 @@ def collect_demonstrations(
         "episode_returns": [all_returns[i] for i in kept],
         "n_episodes_run": len(episodes),
         "mean_return_all_episodes": float(np.mean(all_returns)),
-        "filter": {"min_return": min_return, "top_frac": top_frac},
+        "filter": {"min_return": min_return, "top_frac": top_frac, "successful_only": success_metric},
+        **({"success_rate_all_episodes": float(np.mean(successful))} if successful is not None else {}),
     }
     actions = actions.astype(np.int64) if np.issubdtype(actions.dtype, np.integer) else actions.astype(np.float32)
     return Demonstrations(obs.astype(np.float32), actions, episode.astype(np.int64), meta, masks)
+
+
+def successful_note(meta: Dict[str, Any]) -> str:
+    """How many of the episodes run succeeded, where the env has a success metric and they were filtered on it."""
+    metric, rate = meta.get("filter", {}).get("successful_only"), meta.get("success_rate_all_episodes")
+    return "" if metric is None or rate is None else f", {100 * rate:.0f}% with {metric}; only those kept"
+

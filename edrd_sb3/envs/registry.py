@@ -41,6 +41,8 @@ class EnvSpec:
         discriminator); default: the agent name without its ``_<index>`` suffix
     :param eval_kwargs: overrides used when a trained policy is evaluated on held-out episodes (e.g.
         the formation world's held-out maps, ``{"map_pool": "eval"}``); the user's own kwargs win
+    :param success_metric: the episode metric that is nonzero when an episode succeeded (e.g. SMAX's
+        ``"battle_won"``); collected demonstrations then keep only successful episodes by default
     """
 
     name: str
@@ -51,10 +53,13 @@ class EnvSpec:
     description: str = ""
     agent_types: Optional[Sequence[str]] = None
     eval_kwargs: Dict[str, Any] = field(default_factory=dict)
+    success_metric: Optional[str] = None
 
     def __post_init__(self) -> None:
         if self.agent_types is not None:
             self.agent_types = tuple(str(t) for t in self.agent_types)
+        if self.success_metric is not None and self.episode_metrics is None:
+            raise ValueError(f"EnvSpec {self.name!r}: success_metric needs episode_metrics that report it.")
 
     def make(self, **overrides: Any) -> ParallelEnv:
         kwargs = {**self.default_kwargs, **overrides}

@@ -26,7 +26,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 from edrd_sb3.core.atomic import atomic_write_text
 from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.demonstrations import DemonstrationError, Demonstrations, load_demonstrations, save_demonstrations
-from edrd_sb3.data.recorder import collect_demonstrations
+from edrd_sb3.data.recorder import collect_demonstrations, successful_note
 from edrd_sb3.envs.registry import evaluation_env_kwargs, env_folder_name, get_env_spec, import_env_modules, list_envs
 from edrd_sb3.envs.action_mask import mask_slice
 from edrd_sb3.sb3.action_mask import ActionMaskMixin, ActionMaskVecNormalize
@@ -210,6 +210,7 @@ class ExperimentManager:
             save_demonstrations(self.paths.demonstrations, self.demonstrations)
             returns = self.demonstrations.meta.get("episode_returns")
             quality = f", expert team return {np.mean(returns):.2f}" if returns else ""
+            quality += successful_note(self.demonstrations.meta)
             print(
                 f"Demonstrations: {len(self.demonstrations)} joint steps ({self.demo_source}{quality}) "
                 f"-> {self.paths.demonstrations}"
@@ -256,6 +257,7 @@ class ExperimentManager:
         return collect_demonstrations(
             args.env, n_demos, expert=expert, env_kwargs=self.env_kwargs, seed=args.seed, min_return=min_return,
             top_frac=top_frac, progress=args.progress, expert_kind=kind,
+            successful_only=False if getattr(args, "all_episodes", False) else None,
         )
 
     def _make_training_env(self) -> VecEnv:
