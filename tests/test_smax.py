@@ -8,13 +8,14 @@ import numpy as np
 import pytest
 from stable_baselines3 import PPO
 
-from edrd_sb3 import EDRDRewardWrapper, make_vec_env
+from edrd_sb3 import EDRDRewardWrapper, collect_demonstrations, make_vec_env
 from edrd_sb3.envs import list_envs, make_parallel_env
 from edrd_sb3.envs.smax import SMAX_MAPS, ally_unit_types
 from edrd_sb3.sb3.action_mask import ActionMaskVecNormalize
 from edrd_sb3.sb3.central_critic import CentralCriticPolicy
 from edrd_sb3.sb3.central_state import CentralStateVecEnv
 from edrd_sb3.sb3.team_evaluation import evaluate_team_policy
+from edrd_sb3.sb3.trained_experts import shipped_experts
 
 HAVE_JAXMARL = importlib.util.find_spec("jaxmarl") is not None
 needs_jaxmarl = pytest.mark.skipif(not HAVE_JAXMARL, reason="JaxMARL is not installed (pip install -e .[smax])")
@@ -83,3 +84,14 @@ def test_mappo_learns_and_evaluates_without_an_illegal_action():
     for key in ("win_rate", "ally_units_alive", "enemy_health_left", "episode_length", "ep_length"):
         assert len(result[key]) == 2
     np.testing.assert_array_equal(result["episode_length"], result["ep_length"])
+
+
+@needs_jaxmarl
+@pytest.mark.skipif("smax-3m" not in shipped_experts(), reason="no trained expert ships for smax-3m")
+def test_the_shipped_3m_expert_wins_and_its_demonstrations_are_won_battles_of_legal_actions():
+    demos = collect_demonstrations("smax-3m", 300, seed=0, progress=False)
+    assert demos.meta["expert"] == "SB3PolicyExpert" and demos.meta["filter"]["successful_only"] == "battle_won"
+    assert demos.meta["success_rate_all_episodes"] >= 0.8
+    assert min(demos.meta["episode_returns"]) >= 1.0  # a won battle carries SMAX's +1 win bonus
+    taken = np.take_along_axis(demos.action_masks, demos.actions[..., None], axis=-1)
+    assert taken.all()  # every demonstrated action was legal where it was taken
