@@ -1,0 +1,115 @@
+"""
+Who gets what under the reward decomposition: each agent's return of its own share ``alpha_i * R``.
+
+Plays a trained EDRD run's final model (held-out episodes, as ``evaluate`` does), scores every step
+with the run's discriminator and splits the team reward as training did. Per episode outcome (goal,
+collision, time limit) it prints the team's true return (the sum of the team rewards R; divided by
+n it is what a uniform split would pay each agent) and the share-returns of the agents ranked by
+how expert-like the discriminator finds them over the episode (mean D), plus the share of the collision penalty each rank carried. A rank
+whose share-return is negative while the team's is positive is paid to end the episode early, and a
+collision is the only early end an agent can choose.
+
+    python benchmarks/share_returns.py bench/formation_collisions/formation-32-0.15-rmappo-edrd-s0 -n 100
+"""
+
+import argparse
+import glob
+import os
+from collections import defaultdict
+from typing import Any, Dict, List
+
+import numpy as np
+from pettingzoo.utils.wrappers import BaseParallelWrapper
+
+from edrd_sb3.data.recorder import run_episode
+from edrd_sb3.envs.registry import env_agent_types, evaluation_env_kwargs, get_env_spec, make_parallel_env
+from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
+from edrd_sb3.zoo.gif import edrd_overlay
+from edrd_sb3.zoo.runs import RunPaths, run_env_kwargs, vecnormalize_for_model
+
+
+class StepRewards(BaseParallelWrapper):
+    """Keeps the mean of the agents' rewards after every step (the team reward R)."""
+
+    def reset(self, seed=None, options=None):
+        self.team_rewards: List[float] = []
+        return self.env.reset(seed=seed, options=options)
+
+    def step(self, actions):
+        out = self.env.step(actions)
+        self.team_rewards.append(float(np.mean(list(out[1].values()))))
+        return out
+
+
+def outcome(metrics: Dict[str, float]) -> str:
+    if metrics.get("success"):
+        return "goal"
+    if metrics.get("collision"):
+        return "collision"
+    return "time limit"
+
+
+def find_run_folder(path: str) -> str:
+    """``path`` itself when it holds ``args.yml``, else the one run folder below it."""
+    if os.path.isfile(os.path.join(path, "args.yml")):
+        return path
+    found = sorted(os.path.dirname(p) for p in glob.glob(os.path.join(path, "**", "args.yml"), recursive=True))
+    if len(found) != 1:
+        raise SystemExit(f"Expected one run folder under {path}, found {len(found)}: {found}")
+    return found[0]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("run", help="a run folder (or a benchmark cell holding one)")
+    parser.add_argument("-n", "--episodes", type=int, default=100)
+    parser.add_argument("--seed", type=int, default=1000, help="seed of the first episode")
+    args = parser.parse_args()
+
+    root = find_run_folder(args.run)
+    saved = RunPaths(root, "").read_args()
+    paths = RunPaths(root, saved["env"])
+    env_name = saved["env"]
+    env = make_parallel_env(env_name, evaluation_env_kwargs(env_name, run_env_kwargs(paths)))
+    recorder = StepRewards(env)
+    expert = SB3PolicyExpert(paths.final_model, vecnormalize=vecnormalize_for_model(paths.final_model), env=env)
+    spec = get_env_spec(env_name)
+    agent_types = env_agent_types(env_name, list(env.possible_agents), saved.get("agent_types"))
+    n = len(env.possible_agents)
+    rows: Dict[str, List[Dict[str, Any]]] = defaultdict(list)
+    for k in range(args.episodes):
+        episode = run_episode(recorder, expert, args.seed + k)
+        episode["team_rewards"] = np.asarray(recorder.team_rewards)
+        overlay = edrd_overlay(paths, paths.final_model, env, episode, agent_types)
+        if overlay is None:
+            raise SystemExit(f"{root} has no discriminator: run this on an EDRD run.")
+        shares, scores = overlay
+        team_r = episode["team_rewards"]
+        order = np.argsort(-scores.mean(axis=0))  # rank 0: the most expert-like agent of the episode
+        share_returns = (shares * team_r[:, None]).sum(axis=0)[order]
+        penalty = team_r < -1.5  # only a collision step (-10 + progress in [-1, 1]) is below -1
+        penalty_share = shares[penalty][:, order].mean(axis=0) if penalty.any() else np.full(n, np.nan)
+        rows[outcome(spec.episode_metrics(env))].append(
+            {"team": team_r.sum(), "share": share_returns, "penalty_share": penalty_share, "length": len(team_r)}
+        )
+
+    print(f"{root}: final model, {args.episodes} episodes from seed {args.seed}, env kwargs {env.unwrapped.__class__.__name__}"
+          f" {evaluation_env_kwargs(env_name, run_env_kwargs(paths))}")
+    ranks = " | ".join(f"rank {i} share-return" for i in range(n))
+    print(f"\n| outcome | episodes | steps | team return | team return / {n} | {ranks} | penalty share rank 0..{n - 1} |")
+    print("|---|---|---|---|---|" + "---|" * n + "---|")
+    for name in ("goal", "collision", "time limit"):
+        group = rows.get(name, [])
+        if not group:
+            continue
+        share = np.stack([r["share"] for r in group])
+        penalty = np.stack([r["penalty_share"] for r in group])
+        cells = " | ".join(f"{m:.2f}" for m in share.mean(axis=0))
+        pen = " / ".join(f"{m:.2f}" for m in np.nanmean(penalty, axis=0)) if np.isfinite(penalty).any() else "–"
+        team = np.mean([r["team"] for r in group])
+        print(f"| {name} | {len(group)} | {np.mean([r['length'] for r in group]):.1f} | {team:.2f} | {team / n:.2f} | {cells} | {pen} |")
+    print("\nRank 0 = the agent with the highest mean D of its episode (most expert-like). Share-returns sum to the team return.")
+
+
+if __name__ == "__main__":
+    main()
