@@ -7,6 +7,7 @@ registered, ``formation-<map_size>-<obstacle_density>`` for map sizes 32..512 an
 0.05/0.15, each with an ECBS expert (:mod:`edrd_sb3.experts.formation_planner`).
 """
 
+import inspect
 import math
 from collections import OrderedDict
 from typing import Any, Dict, List, Optional, Sequence, Tuple
@@ -511,23 +512,13 @@ def formation_metrics(env: ParallelEnv) -> Dict[str, float]:
     return env.unwrapped.episode_metrics()
 
 
-_DEFAULTS = dict(
-    n_agents=3,
-    view_size=9,
-    max_steps=None,
-    formation=None,
-    reward_preset="R0",
-    n_maps=100,
-    map_pool="train",
-    seed=0,
-    render_mode=None,
-    goal_reward=10.0,
-    collision_penalty=10.0,
-    formation_coef=0.5,
-    maps=None,
-    starts=None,
-    goals=None,
-)
+# Every other constructor default, read off the signature (one place for each default), so listings and
+# saved run configs show them all.
+_DEFAULTS = {
+    name: parameter.default
+    for name, parameter in inspect.signature(FormationEnv.__init__).parameters.items()
+    if parameter.default is not inspect.Parameter.empty and name not in ("map_size", "obstacle_density")
+}
 
 for _size in PAPER_MAP_SIZES:
     for _density in PAPER_DENSITIES:
