@@ -34,7 +34,7 @@ def make_parser() -> argparse.ArgumentParser:
     parser.add_argument("--top-frac", type=float, default=None, help="keep only this fraction of best episodes")
     parser.add_argument(
         "--all-episodes", action="store_true",
-        help="keep failed episodes too (an env with a success metric, e.g. SMAX's battle_won, keeps only successful ones)",
+        help="keep failed episodes too (an env with a success metric, e.g. SMAX's win_rate, keeps only successful ones)",
     )
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--no-progress", action="store_true", help="hide the progress bar")

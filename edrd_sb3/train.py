@@ -58,7 +58,7 @@ def make_parser() -> argparse.ArgumentParser:
     parser.add_argument("--top-frac", type=float, default=None, help="collected demos: keep only this fraction of best episodes")
     parser.add_argument(
         "--all-episodes", action="store_true",
-        help="collected demos: keep failed episodes too (an env with a success metric, e.g. SMAX's battle_won, keeps only successful ones)",
+        help="collected demos: keep failed episodes too (an env with a success metric, e.g. SMAX's win_rate, keeps only successful ones)",
     )
     parser.add_argument("-n", "--n-timesteps", type=int, default=None, help="total model timesteps (agent-slot steps)")
     parser.add_argument(

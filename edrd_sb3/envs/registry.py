@@ -42,7 +42,8 @@ class EnvSpec:
     :param eval_kwargs: overrides used when a trained policy is evaluated on held-out episodes (e.g.
         the formation world's held-out maps, ``{"map_pool": "eval"}``); the user's own kwargs win
     :param success_metric: the episode metric that is nonzero when an episode succeeded (e.g. SMAX's
-        ``"battle_won"``); collected demonstrations then keep only successful episodes by default
+        ``"win_rate"``, 1 for a won battle); collected demonstrations then keep only successful
+        episodes by default
     """
 
     name: str

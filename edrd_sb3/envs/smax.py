@@ -236,7 +236,7 @@ for _map in SMAX_MAPS:
             name=f"smax-{_map}",
             factory=functools.partial(make_smax, _map),
             episode_metrics=smax_metrics,
-            success_metric="battle_won",
+            success_metric="win_rate",  # 1.0 for a won battle
             expert="edrd_sb3.sb3.trained_experts:smax_expert",  # the shipped trained policy, where one ships
             agent_types=ally_unit_types(_map),
             description=f"SMAX {_map} (JaxMARL's SMAC-like micromanagement, not SMAC; needs pip install -e .[smax])",
