@@ -62,11 +62,24 @@ def test_code_in_overrides_is_rejected(text):
         ("policy_kwargs:[1, 2]", "mapping"),
         ("normalize:'yes'", "normalize"),
         ("vf_warmup_steps:-5", "vf_warmup_steps.*non-negative"),
+        ("edrd.sign_aware:'no'", "edrd.sign_aware.*boolean"),  # a non-empty string would be truthy
+        ("edrd.grad_penalty:True", "edrd.grad_penalty.*number"),
+        ("edrd.n_updates:five", "edrd.n_updates.*number"),
+        ("bc.val_fraction:[0.1]", "bc.val_fraction.*number"),
+        ("edrd.net_arch:64", "edrd.net_arch.*list"),
     ],
 )
 def test_strings_that_parse_are_still_checked(override, match):
     with pytest.raises(hp.HyperparameterError, match=match):
         hp.load_hyperparams("ppo", "spread", overrides=hp.parse_overrides([override]))
+
+
+def test_yaml_spellings_of_booleans_mean_what_the_zoo_files_mean():
+    # A string "false" would be truthy: -params edrd.sign_aware:false used to keep the sign-aware split on.
+    overrides = hp.parse_overrides(["edrd.sign_aware:false", "normalize:FALSE", "clip_range_vf:null"])
+    params = hp.load_hyperparams("ppo", "spread", overrides=overrides)
+    assert params["edrd"]["sign_aware"] is False and params["normalize"] is False and params["clip_range_vf"] is None
+    assert hp.parse_overrides(["edrd.sign_aware:True"])["edrd"]["sign_aware"] is True
 
 
 def test_literals_schedules_and_activation_names():

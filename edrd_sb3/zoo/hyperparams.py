@@ -227,6 +227,20 @@ def load_hyperparams(
 
 
 # -- validation and conversion ------------------------------------------------------------------------
+def value_kind(value: Any) -> Optional[str]:
+    """``"a boolean"``, ``"a number"``, ``"a string"`` or ``"a list"``: what a setting with this default must be
+    (``None`` for a default of another kind). A string "False" is truthy, so a bool must be a bool."""
+    if isinstance(value, bool):
+        return "a boolean (true/false)"
+    if isinstance(value, (int, float)):
+        return "a number"
+    if isinstance(value, str):
+        return "a string"
+    if isinstance(value, (list, tuple)):
+        return "a list"
+    return None
+
+
 def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
     """Check every key and the values that need a specific type; raise with what to change."""
     unknown = sorted(set(hyperparams) - set(valid_keys(algo)))
@@ -240,6 +254,12 @@ def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
         bad = sorted(set(hyperparams.get(block, {})) - set(defaults))
         if bad:
             raise HyperparameterError(f"Unknown {block} settings {bad}. Valid {block} keys: {', '.join(sorted(defaults))}.")
+        for key, value in hyperparams.get(block, {}).items():
+            expected = value_kind(defaults[key])
+            if expected is not None and value_kind(value) != expected:
+                raise HyperparameterError(
+                    f"`{block}.{key}` must be {expected} like its default {defaults[key]!r}, got {value!r}."
+                )
     mode = hyperparams.get("edrd", {}).get("mode", "edrd")
     if mode not in REWARD_MODES:
         raise HyperparameterError(f"Unknown reward mode {mode!r}; choose one of {REWARD_MODES}.")

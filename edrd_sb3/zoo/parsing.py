@@ -7,8 +7,15 @@ from typing import Any, Dict, Iterable
 import yaml
 
 
+# The zoo files' YAML spellings, so ``-params edrd.sign_aware:false`` means what the zoo's ``false`` means.
+YAML_WORDS = {"true": True, "false": False, "null": None}
+
+
 def parse_literal(text: str) -> Any:
-    """A Python literal (number, string, bool, None, list, tuple, dict); a bare word stays a string."""
+    """A Python literal (number, string, bool, None, list, tuple, dict) or YAML's ``true``/``false``/``null``
+    (any case); another bare word stays a string."""
+    if text.lower() in YAML_WORDS:
+        return YAML_WORDS[text.lower()]
     try:
         return ast.literal_eval(text)
     except (ValueError, SyntaxError):
