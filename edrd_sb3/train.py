@@ -73,7 +73,7 @@ def make_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--save-freq", type=int, default=-1, help="checkpoint every that many model timesteps (<= 0: never)")
     parser.add_argument(
-        "-params", "--hyperparams", nargs="+", action="extend", default=[], metavar="KEY:VALUE", help="override hyperparameters, e.g. n_steps:64 edrd.bonus_coef:0.1"
+        "-params", "--hyperparams", nargs="+", action="extend", default=[], metavar="KEY:VALUE", help="override hyperparameters with literals (numbers, true/false, None, lists, dicts), e.g. n_steps:64 edrd.sign_aware:false"
     )
     parser.add_argument("--conf-file", default=None, help="YAML of hyperparameters (keyed by env name, or flat)")
     parser.add_argument("-tb", "--tensorboard-log", default=None, help="TensorBoard log folder")
