@@ -23,6 +23,7 @@ import sys
 from typing import Any, Dict, Optional, Sequence
 
 from edrd_sb3.zoo import benchmark as bm
+from edrd_sb3.zoo.errors import EXIT_SIGINT
 
 
 def make_parser() -> argparse.ArgumentParser:
@@ -105,6 +106,8 @@ def run(args: argparse.Namespace) -> bm.BenchmarkResult:
     )
     for name, error in result.failed.items():
         print(f"  failed: {name}: {error.splitlines()[0] if error else ''}", file=sys.stderr)
+    if result.interrupted:
+        raise SystemExit(EXIT_SIGINT)
     return result
 
 

@@ -297,3 +297,37 @@ def test_every_algorithm_has_an_optuna_search_space():
     from edrd_sb3.zoo import optimize
 
     assert set(ALGORITHMS) <= set(optimize.SAMPLERS)
+
+
+@pytest.mark.parametrize("how", ["ctrl-c", "sigterm"])
+def test_an_interrupted_grid_starts_no_new_cell_and_marks_the_running_one_interrupted(tmp_path, tiny_demos, how):
+    # "ctrl-c": SIGINT to the whole process group, as a terminal sends it; "sigterm": to the runner only,
+    # which forwards the stop request to its train process.
+    import signal
+    import time
+
+    bench = tmp_path / "bench"
+    long_tiny = TINY.replace("-n 384", "-n 200000").replace("--eval-freq 192", "--eval-freq 0")
+    command = [sys.executable, "-m", "edrd_sb3.benchmark", "run", "-o", str(bench), "--env", "spread", "--reward",
+               "edrd", "team", "--seeds", "0", "--train-args", f"{long_tiny} --demos {tiny_demos}", "--no-progress",
+               "--jobs", "1"]
+    runner = subprocess.Popen(command, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                              start_new_session=True)
+    first_log = bench / "spread-ppo-edrd-s0" / bm.TRAIN_LOG
+    deadline = time.time() + 120
+    while not (first_log.is_file() and "Run folder" in first_log.read_text()):
+        assert runner.poll() is None and time.time() < deadline, runner.communicate()[0]
+        time.sleep(0.2)
+    time.sleep(1.0)
+    if how == "ctrl-c":
+        os.killpg(runner.pid, signal.SIGINT)
+    else:
+        runner.send_signal(signal.SIGTERM)
+    out, _ = runner.communicate(timeout=120)
+    assert runner.returncode == 130, out
+    assert "Interrupted" in out and "0 cells finished" in out and "2 left for the next invocation" in out
+    first = yaml.safe_load(open(bench / "spread-ppo-edrd-s0" / bm.CELL_STATE))
+    second = yaml.safe_load(open(bench / "spread-ppo-team-s0" / bm.CELL_STATE))
+    assert first["status"] == "interrupted" and second["status"] == "queued"
+    assert not (bench / "spread-ppo-team-s0" / bm.TRAIN_LOG).exists()  # never started
+    assert os.path.isfile(RunPaths(str(bench / "spread-ppo-edrd-s0" / "ppo" / "spread_1"), "spread").interrupted_model)

@@ -8,18 +8,23 @@ process that runs the grid. A cell is finished when its latest run folder holds 
 
 Executors: :func:`run_local` (``--jobs`` processes on this machine) and :func:`run_ray` (one Ray task per
 cell with ``num_cpus=1``; the task returns the summary and learning curve as data, so the head writes the
-table without a shared file system).
+table without a shared file system). Ctrl-C or SIGTERM stops a local grid: no new cell starts, the running
+train processes are asked to stop (each saves a snapshot at the end of its rollout), their cells are marked
+``interrupted`` and the same command continues them.
 """
 
+import contextlib
 import dataclasses
 import os
 import shlex
+import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
-from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, Iterator, List, Mapping, Optional, Sequence, Set, Tuple
 
 import numpy as np
 import yaml
@@ -27,6 +32,7 @@ import yaml
 from edrd_sb3.core.atomic import atomic_path, atomic_write_text
 from edrd_sb3.sb3.reward_wrapper import REWARD_MODES
 from edrd_sb3.zoo import hyperparams as hp
+from edrd_sb3.zoo.errors import EXIT_SIGINT, EXIT_SIGTERM
 from edrd_sb3.zoo.runs import RunPaths, run_ids
 
 CELL_STATE = "cell.yml"
@@ -314,6 +320,53 @@ def cell_result(cell_folder: str, paths: RunPaths) -> Dict[str, Any]:
     }
 
 
+# Exit codes of a train process stopped by SIGINT/SIGTERM: its own (after saving) or the signal's.
+STOPPED_CODES = (EXIT_SIGINT, EXIT_SIGTERM, -signal.SIGINT, -signal.SIGTERM)
+_RUNNING: Set[subprocess.Popen] = set()  # the train processes of this process's local cells
+_RUNNING_LOCK = threading.Lock()
+
+
+class CellInterrupted(RuntimeError):
+    """A cell's train process was stopped by a signal; its snapshot lets the next invocation continue it."""
+
+
+def _wait_train(process: subprocess.Popen) -> int:
+    with _RUNNING_LOCK:
+        _RUNNING.add(process)
+    try:
+        return process.wait()
+    finally:
+        with _RUNNING_LOCK:
+            _RUNNING.discard(process)
+
+
+def request_stop_of_running_cells() -> int:
+    """Send SIGTERM to every running train process of this process (train's stop request: the same as a
+    first Ctrl-C, which they may have had already); return how many."""
+    with _RUNNING_LOCK:
+        processes = [p for p in _RUNNING if p.poll() is None]
+    for process in processes:
+        process.send_signal(signal.SIGTERM)
+    return len(processes)
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """Within the block SIGTERM raises ``KeyboardInterrupt`` in the main thread, as Ctrl-C does."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def execute_cell(cell: Cell, cell_folder: str, train_args: Sequence[str], env: Optional[Mapping[str, str]] = None) -> Dict[str, Any]:
     """
     Bring one cell to completion in ``cell_folder`` and return :func:`cell_result`: nothing to do when
@@ -331,8 +384,10 @@ def execute_cell(cell: Cell, cell_folder: str, train_args: Sequence[str], env: O
         with open(log_path, "a", encoding="utf-8") as log:
             log.write(f"\n$ {shlex.join(command)}\n")
             log.flush()
-            code = subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=dict(env or os.environ))
+            code = _wait_train(subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, env=dict(env or os.environ)))
         done = finished_run(cell_folder, cell)
+        if done is None and code in STOPPED_CODES:
+            raise CellInterrupted(f"train of {cell.name} stopped on a signal (exit {code}) after saving a snapshot")
         if code != 0 or done is None:
             with open(log_path, encoding="utf-8", errors="replace") as f:
                 tail = "".join(f.readlines()[-5:]).strip()
@@ -342,7 +397,8 @@ def execute_cell(cell: Cell, cell_folder: str, train_args: Sequence[str], env: O
 
 # -- the state of a benchmark folder --------------------------------------------------------------------
 def write_state(bench: str, cell: Cell, status: str, **fields: Any) -> None:
-    """Record the cell's status (``queued``, ``running``, ``done``, ``failed``) in ``<bench>/<cell>/cell.yml``, atomically."""
+    """Record the cell's status (``queued``, ``running``, ``done``, ``interrupted``, ``failed``) in
+    ``<bench>/<cell>/cell.yml``, atomically."""
     path = os.path.join(bench, cell.name, CELL_STATE)
     state = read_yaml(path)
     state.update(cell.to_dict(), status=status, updated=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **fields)
@@ -432,6 +488,7 @@ class BenchmarkResult:
     finished: List[str] = dataclasses.field(default_factory=list)
     failed: Dict[str, str] = dataclasses.field(default_factory=dict)
     pending: List[str] = dataclasses.field(default_factory=list)
+    interrupted: bool = False  # stopped by Ctrl-C / SIGTERM
 
 
 def _progress(total: int, initial: int, enabled: bool) -> Any:
@@ -480,16 +537,26 @@ def run_local(
     result, cells, todo = _plan(bench, grid, max_cells)
     jobs = max(1, jobs or os.cpu_count() or 1)
     bar = _progress(len(cells) - len(result.pending), len(result.skipped), progress)
-    with bar, ThreadPoolExecutor(max_workers=jobs) as pool:
+    with bar, ThreadPoolExecutor(max_workers=jobs) as pool, _sigterm_as_interrupt():
         for cell in todo:  # all marked before any starts, so the states never lag behind the pool
             write_state(bench, cell, "queued", executor="local")
         futures = {pool.submit(_run_local, bench, cell, grid.train_args, env): cell for cell in todo}
         running = set(futures)
-        while running:
-            finished, running = wait(running, return_when=FIRST_COMPLETED)
-            for future in finished:
+        try:
+            while running:
+                finished, running = wait(running, return_when=FIRST_COMPLETED)
+                for future in finished:
+                    _collect(bench, futures[future], future.result, result)
+                    bar.update(1)
+        except KeyboardInterrupt:
+            result.interrupted = True
+            started = [f for f in running if not f.cancel()]  # cells that had not started stay queued
+            result.pending += [futures[f].name for f in running if f.cancelled()]
+            n = request_stop_of_running_cells()
+            print(f"\nInterrupted: {n} running cell(s) save a snapshot and stop (Ctrl-C again stops them at once); "
+                  "run the same command again to continue.", file=sys.stderr)
+            for future in started:
                 _collect(bench, futures[future], future.result, result)
-                bar.update(1)
     return result
 
 
@@ -502,6 +569,9 @@ def _collect(bench: str, cell: Cell, get: Callable[[], Mapping[str, Any]], resul
     try:
         record_result(bench, cell, get())
         result.finished.append(cell.name)
+    except CellInterrupted as err:
+        write_state(bench, cell, "interrupted", error=str(err))
+        result.pending.append(cell.name)
     except Exception as err:  # noqa: BLE001 - one failed cell must not stop the grid; it is recorded
         write_state(bench, cell, "failed", error=str(err)[-2000:])
         result.failed[cell.name] = str(err)
