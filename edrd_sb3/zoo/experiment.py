@@ -155,6 +155,7 @@ class ExperimentManager:
         self.model: Optional[BaseAlgorithm] = None
         self.bc_result: Optional[BCResult] = None
         self.summary: Dict[str, Any] = {}
+        self.commit = git_commit()  # now: the checkout may move on while the run trains
 
     @property
     def n_timesteps(self) -> int:
@@ -466,7 +467,7 @@ class ExperimentManager:
             final_metrics = {k: v for k, v in results.items() if k != TEAM_RETURN}
         self.summary = summary
         # summary.yml: what benchmark/report read (a finished run has `interrupted: null`)
-        record = {**summary, "seed": args.seed, "commit": git_commit()}
+        record = {**summary, "seed": args.seed, "commit": self.commit}
         record["final_metrics"] = {
             k: {"mean": nan_mean(v), "std": nan_std(v)} for k, v in final_metrics.items()
         }
