@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-3m
+executor: local
+final_mean_team_return: 1.447916745673865
+n_demos: null
+reward: edrd
+run_folder: /work/bench/smax_main/smax-3m-mappo-edrd-s0/mappo/smax-3m_1
+seed: 0
+status: done
+updated: '2026-12-15T20:50:39Z'
+variant: default
+variant_args: []
+wall_time_s: 3419.3

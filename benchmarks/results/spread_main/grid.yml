@@ -1,0 +1,25 @@
+algos:
+- ppo
+envs:
+- spread
+rewards:
+- edrd
+- uniform
+- team
+seeds:
+- 3
+- 4
+train_args:
+- --verbose
+- '0'
+- --save-freq
+- '500000'
+variants:
+- args: []
+  name: default
+- args:
+  - --bc-epochs
+  - '500'
+  name: bc500
+  rewards:
+  - team

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -22.381578262371384
+n_demos: null
+reward: edrd
+run_folder: /work/bench/spread_main/spread-ppo-edrd-s0/ppo/spread_1
+seed: 0
+status: done
+updated: '2026-12-15T19:15:30Z'
+variant: default
+variant_args: []
+wall_time_s: 1623.1

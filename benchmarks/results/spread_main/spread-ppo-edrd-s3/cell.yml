@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -21.882896678595927
+n_demos: null
+reward: edrd
+run_folder: /work/bench/spread_main/spread-ppo-edrd-s3/ppo/spread_1
+seed: 3
+status: done
+updated: '2026-12-15T19:49:10Z'
+variant: default
+variant_args: []
+wall_time_s: 1966.4

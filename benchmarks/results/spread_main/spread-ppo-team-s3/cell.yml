@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -27.961241027343952
+n_demos: null
+reward: team
+run_folder: /work/bench/spread_main/spread-ppo-team-s3/ppo/spread_1
+seed: 3
+status: done
+updated: '2026-12-15T20:23:29Z'
+variant: default
+variant_args: []
+wall_time_s: 2209.9

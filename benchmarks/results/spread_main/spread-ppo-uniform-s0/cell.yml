@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -24.781799176703473
+n_demos: null
+reward: uniform
+run_folder: /work/bench/spread_main/spread-ppo-uniform-s0/ppo/spread_1
+seed: 0
+status: done
+updated: '2026-12-15T19:15:10Z'
+variant: default
+variant_args: []
+wall_time_s: 1604.4

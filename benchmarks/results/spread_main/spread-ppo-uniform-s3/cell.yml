@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -42.063557883882325
+n_demos: null
+reward: uniform
+run_folder: /work/bench/spread_main/spread-ppo-uniform-s3/ppo/spread_1
+seed: 3
+status: done
+updated: '2026-12-15T19:46:23Z'
+variant: default
+variant_args: []
+wall_time_s: 1796.5
