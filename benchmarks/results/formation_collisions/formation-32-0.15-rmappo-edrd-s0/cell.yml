@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 27.240000000000006
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_collisions/formation-32-0.15-rmappo-edrd-s0/rmappo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-15T19:41:57Z'
+variant: default
+variant_args: []
+wall_time_s: 2583.6

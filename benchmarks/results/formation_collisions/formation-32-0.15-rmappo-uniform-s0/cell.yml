@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 55.95333333333334
+n_demos: null
+reward: uniform
+run_folder: /work/bench/formation_collisions/formation-32-0.15-rmappo-uniform-s0/rmappo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-15T20:49:52Z'
+variant: default
+variant_args: []
+wall_time_s: 2686.6
