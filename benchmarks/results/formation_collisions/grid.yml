@@ -3,10 +3,9 @@ algos:
 envs:
 - formation-32-0.15
 rewards:
-- edrd
 - uniform
 seeds:
-- 0
+- 1
 train_args:
 - --verbose
 - '0'

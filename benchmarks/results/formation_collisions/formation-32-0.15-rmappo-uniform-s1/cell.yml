@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 45.156666666666666
+n_demos: null
+reward: uniform
+run_folder: /work/bench/formation_collisions_s1/formation-32-0.15-rmappo-uniform-s1/rmappo/formation-32-0.15_1
+seed: 1
+status: done
+updated: '2026-12-15T21:19:00Z'
+variant: default
+variant_args: []
+wall_time_s: 1514.5
