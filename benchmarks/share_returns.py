@@ -13,8 +13,6 @@ collision is the only early end an agent can choose.
 """
 
 import argparse
-import glob
-import os
 from collections import defaultdict
 from typing import Any, Dict, List
 
@@ -24,7 +22,9 @@ from pettingzoo.utils.wrappers import BaseParallelWrapper
 from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.registry import env_agent_types, evaluation_env_kwargs, get_env_spec, make_parallel_env
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
-from edrd_sb3.zoo.gif import edrd_overlay
+from edrd_sb3.zoo import hyperparams as hp
+from edrd_sb3.zoo.benchmark import finished_run_folders
+from edrd_sb3.zoo.gif import episode_shares, run_reward_model
 from edrd_sb3.zoo.runs import RunPaths, run_env_kwargs, vecnormalize_for_model
 
 
@@ -50,12 +50,10 @@ def outcome(metrics: Dict[str, float]) -> str:
 
 
 def find_run_folder(path: str) -> str:
-    """``path`` itself when it holds ``args.yml``, else the one run folder below it."""
-    if os.path.isfile(os.path.join(path, "args.yml")):
-        return path
-    found = sorted(os.path.dirname(p) for p in glob.glob(os.path.join(path, "**", "args.yml"), recursive=True))
+    """The one finished run folder at or below ``path``."""
+    found = finished_run_folders(path)
     if len(found) != 1:
-        raise SystemExit(f"Expected one run folder under {path}, found {len(found)}: {found}")
+        raise SystemExit(f"Expected one finished run folder under {path}, found {len(found)}: {found}")
     return found[0]
 
 
@@ -76,14 +74,15 @@ def main() -> None:
     spec = get_env_spec(env_name)
     agent_types = env_agent_types(env_name, list(env.possible_agents), saved.get("agent_types"))
     n = len(env.possible_agents)
+    reward_model = run_reward_model(paths, paths.final_model, env, agent_types)  # once, not per episode
+    if reward_model is None:
+        raise SystemExit(f"{root} has no discriminator: run this on an EDRD run.")
+    sign_aware = bool(hp.split_edrd(paths.read_config())[0]["sign_aware"])
     rows: Dict[str, List[Dict[str, Any]]] = defaultdict(list)
     for k in range(args.episodes):
         episode = run_episode(recorder, expert, args.seed + k)
         episode["team_rewards"] = np.asarray(recorder.team_rewards)
-        overlay = edrd_overlay(paths, paths.final_model, env, episode, agent_types)
-        if overlay is None:
-            raise SystemExit(f"{root} has no discriminator: run this on an EDRD run.")
-        shares, scores = overlay
+        shares, scores = episode_shares(reward_model, episode, sign_aware)
         team_r = episode["team_rewards"]
         order = np.argsort(-scores.mean(axis=0))  # rank 0: the most expert-like agent of the episode
         share_returns = (shares * team_r[:, None]).sum(axis=0)[order]

@@ -30,15 +30,15 @@ def main() -> None:
 
     saved = RunPaths(args.run, "").read_args()
     paths = RunPaths(args.run, saved["env"])
-    with open(os.path.join(args.run, "summary.yml")) as f:
+    with open(paths.summary) as f:
         summary = yaml.safe_load(f)
     if summary.get("interrupted"):
         raise SystemExit(f"{args.run} was interrupted: ship a finished run.")
     env = saved["env"]
     os.makedirs(args.dest, exist_ok=True)
     shutil.copyfile(paths.final_model, os.path.join(args.dest, f"{env}.zip"))
-    statistics = os.path.join(args.run, "vecnormalize.pkl")
-    if os.path.isfile(statistics):
+    statistics = paths.vecnormalize_of(paths.final_model)
+    if statistics is not None:
         shutil.copyfile(statistics, os.path.join(args.dest, f"{env}_vecnormalize.pkl"))
     with open(paths.command) as f:
         command = shlex.split(f.read().strip())

@@ -112,6 +112,17 @@ def edrd_overlay(
     :param agent_types: the types the run was trained with (default: the env's registration, else the names)
     :return: ``(shares, scores)``, each ``[T, n_agents]``
     """
+    reward_model = run_reward_model(paths, model_path, env, agent_types)
+    if reward_model is None:
+        return None
+    sign_aware = bool(hp.split_edrd(paths.read_config())[0]["sign_aware"])
+    return episode_shares(reward_model, episode, sign_aware)
+
+
+def run_reward_model(
+    paths: RunPaths, model_path: str, env: Any, agent_types: Optional[Sequence[str]] = None
+) -> Optional[EDRDRewardModel]:
+    """The run's discriminator as it was when ``model_path`` was saved (``None`` for runs without one)."""
     discriminator = paths.discriminator
     steps = os.path.basename(model_path)
     if steps.startswith("rl_model_") and steps.endswith("_steps.zip"):
@@ -119,7 +130,7 @@ def edrd_overlay(
         discriminator = own if os.path.isfile(own) else discriminator
     if not (os.path.isfile(discriminator) and os.path.isfile(paths.demonstrations)):
         return None
-    wrapper_kwargs, model_kwargs, _ = hp.split_edrd(paths.read_config())
+    _, model_kwargs, _ = hp.split_edrd(paths.read_config())
     model_kwargs.pop("buffer_size", None)
     names = list(env.possible_agents)
     layout = TeamLayout(tuple(names), len(names), tuple(agent_types or ()))
@@ -129,10 +140,15 @@ def edrd_overlay(
         buffer_size=1, **model_kwargs,
     )
     reward_model.load(discriminator)
+    return reward_model
+
+
+def episode_shares(reward_model: EDRDRewardModel, episode: Dict[str, Any], sign_aware: bool) -> Tuple[np.ndarray, np.ndarray]:
+    """Shares alpha_i and scores D_i, each ``[T, n_agents]``, of a recorded episode (``obs``, ``actions``, ``team_rewards``)."""
     scores = np.stack([reward_model.score(obs, actions) for obs, actions in zip(episode["obs"], episode["actions"])])
     team_r = np.asarray(episode["team_rewards"], dtype=np.float64)
     shares = np.concatenate(
-        [reward_shares(scores[t : t + 1], team_r[t : t + 1], sign_aware=bool(wrapper_kwargs["sign_aware"])) for t in range(len(scores))]
+        [reward_shares(scores[t : t + 1], team_r[t : t + 1], sign_aware=sign_aware) for t in range(len(scores))]
     )
     return shares, scores
 
