@@ -120,6 +120,22 @@ def test_gradient_penalty_keeps_the_discriminator_from_saturating(team_env_facto
     assert penalised["d_agent"] > 2 * plain["d_agent"]  # ... without pushing D to 0 on the agents
 
 
+@pytest.mark.parametrize("loss", ["least_squares", "bce"])
+def test_label_smoothing_keeps_the_discriminator_off_zero_and_one(team_env_factory, loss):
+    def metrics_after_training(label_smoothing):
+        venv = edrd_env(team_env_factory, loss=loss, grad_penalty=0.0, label_smoothing=label_smoothing, learning_rate=3e-3)
+        callback = EDRDCallback(n_updates=60, batch_size=64)
+        PPO("MlpPolicy", venv, n_steps=16, batch_size=192, n_epochs=1, learning_rate=0.0, seed=0).learn(
+            16 * 12 * 4, callback=callback
+        )
+        return callback.last_metrics
+
+    plain, smoothed = metrics_after_training(0.0), metrics_after_training(0.25)
+    assert plain["d_agent"] < 0.1, plain  # the separable case saturates without smoothing ...
+    assert smoothed["d_expert"] > smoothed["d_agent"] + 0.2, smoothed  # ... smoothing still separates ...
+    assert smoothed["d_agent"] > 0.15 and smoothed["d_expert"] < 0.85, smoothed  # ... near its targets
+
+
 @pytest.mark.parametrize("algo", [PPO, A2C, RecurrentPPO])
 def test_learn_runs_with_every_algorithm_and_logs(team_env_factory, algo, tmp_path):
     venv = edrd_env(team_env_factory)

@@ -53,6 +53,9 @@ class DiscriminatorSet:
     :param max_grad_norm: gradient clipping
     :param grad_penalty: weight of an R1 gradient penalty on expert inputs (0: off). Without it,
         D saturates on small demonstration sets and the shares become ratios of tiny numbers.
+    :param label_smoothing: train towards ``1 - label_smoothing`` on expert pairs and
+        ``label_smoothing`` on agent pairs (0: the paper's 1 / 0). Keeps D off 0 and 1 when it
+        separates the two sets easily, so the shares are not ratios of near-zero scores.
     :param device: torch device
     :param seed: seed of the initial weights (the global torch RNG is left untouched)
     """
@@ -68,6 +71,7 @@ class DiscriminatorSet:
         loss: str = "least_squares",
         max_grad_norm: float = 1.0,
         grad_penalty: float = 10.0,
+        label_smoothing: float = 0.0,
         device: str = "cpu",
         seed: Optional[int] = None,
     ):
@@ -82,6 +86,9 @@ class DiscriminatorSet:
         if grad_penalty < 0:
             raise ValueError(f"grad_penalty must be >= 0, got {grad_penalty}.")
         self.grad_penalty = float(grad_penalty)
+        if not 0.0 <= label_smoothing < 0.5:
+            raise ValueError(f"label_smoothing must be in [0, 0.5), got {label_smoothing}.")
+        self.label_smoothing = float(label_smoothing)
         self.device = th.device(device)
         self.n_types = len(expert_obs_by_type)
         stats = [
@@ -170,12 +177,15 @@ class DiscriminatorSet:
         agent_logits = self.logits(agent_obs, agent_actions, type_id)
         expert_inputs = self.features(expert_obs, expert_actions, type_id).requires_grad_(self.grad_penalty > 0)
         expert_logits = network(expert_inputs).squeeze(-1)
+        expert_target, agent_target = 1.0 - self.label_smoothing, self.label_smoothing
         if self.loss == "least_squares":
             d_agent, d_expert = th.sigmoid(agent_logits), th.sigmoid(expert_logits)
-            loss = (d_expert - 1.0).pow(2).mean() + d_agent.pow(2).mean()
+            loss = (d_expert - expert_target).pow(2).mean() + (d_agent - agent_target).pow(2).mean()
         else:
             bce = nn.functional.binary_cross_entropy_with_logits
-            loss = bce(expert_logits, th.ones_like(expert_logits)) + bce(agent_logits, th.zeros_like(agent_logits))
+            loss = bce(expert_logits, th.full_like(expert_logits, expert_target)) + bce(
+                agent_logits, th.full_like(agent_logits, agent_target)
+            )
         penalty = self._gradient_penalty(expert_inputs, expert_logits) if self.grad_penalty > 0 else th.zeros(())
         loss = loss + self.grad_penalty * penalty
         if not th.isfinite(loss):

@@ -82,11 +82,12 @@ def sample_a2c(trial: Any) -> Dict[str, Any]:
 
 
 def sample_edrd(trial: Any) -> Dict[str, Any]:
-    """The ``edrd:`` block: discriminator learning rate, updates per rollout, R1 penalty, loss, bonus, sign rule."""
+    """The ``edrd:`` block: discriminator learning rate, updates per rollout, R1 penalty, label smoothing, loss, bonus, sign rule."""
     return {
         "edrd.learning_rate": trial.suggest_float("edrd.learning_rate", 1e-5, 1e-3, log=True),
         "edrd.n_updates": trial.suggest_categorical("edrd.n_updates", [1, 2, 5, 10, 20]),
         "edrd.grad_penalty": trial.suggest_categorical("edrd.grad_penalty", [0.0, 0.1, 1.0, 10.0]),
+        "edrd.label_smoothing": trial.suggest_categorical("edrd.label_smoothing", [0.0, 0.1, 0.25]),
         "edrd.loss": trial.suggest_categorical("edrd.loss", ["least_squares", "bce"]),
         "edrd.bonus_coef": trial.suggest_categorical("edrd.bonus_coef", [0.0, 0.01, 0.1]),
         "edrd.sign_aware": trial.suggest_categorical("edrd.sign_aware", [True, False]),
