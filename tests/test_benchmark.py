@@ -299,26 +299,32 @@ def test_every_algorithm_has_an_optuna_search_space():
     assert set(ALGORITHMS) <= set(optimize.SAMPLERS)
 
 
+def start_runner_until_training(command, train_log, timeout=180):
+    """Start ``benchmark run`` in its own session; return once its first cell's train has made its run folder."""
+    import time
+
+    runner = subprocess.Popen(command, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                              start_new_session=True)
+    deadline = time.time() + timeout
+    while not (train_log.is_file() and "Run folder" in train_log.read_text()):
+        assert runner.poll() is None and time.time() < deadline, runner.communicate()[0]
+        time.sleep(0.2)
+    time.sleep(1.0)
+    return runner
+
+
 @pytest.mark.parametrize("how", ["ctrl-c", "sigterm"])
 def test_an_interrupted_grid_starts_no_new_cell_and_marks_the_running_one_interrupted(tmp_path, tiny_demos, how):
     # "ctrl-c": SIGINT to the whole process group, as a terminal sends it; "sigterm": to the runner only,
     # which forwards the stop request to its train process.
     import signal
-    import time
 
     bench = tmp_path / "bench"
     long_tiny = TINY.replace("-n 384", "-n 200000").replace("--eval-freq 192", "--eval-freq 0")
     command = [sys.executable, "-m", "edrd_sb3.benchmark", "run", "-o", str(bench), "--env", "spread", "--reward",
                "edrd", "team", "--seeds", "0", "--train-args", f"{long_tiny} --demos {tiny_demos}", "--no-progress",
                "--jobs", "1"]
-    runner = subprocess.Popen(command, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              start_new_session=True)
-    first_log = bench / "spread-ppo-edrd-s0" / bm.TRAIN_LOG
-    deadline = time.time() + 120
-    while not (first_log.is_file() and "Run folder" in first_log.read_text()):
-        assert runner.poll() is None and time.time() < deadline, runner.communicate()[0]
-        time.sleep(0.2)
-    time.sleep(1.0)
+    runner = start_runner_until_training(command, bench / "spread-ppo-edrd-s0" / bm.TRAIN_LOG)
     if how == "ctrl-c":
         os.killpg(runner.pid, signal.SIGINT)
     else:
@@ -331,3 +337,26 @@ def test_an_interrupted_grid_starts_no_new_cell_and_marks_the_running_one_interr
     assert first["status"] == "interrupted" and second["status"] == "queued"
     assert not (bench / "spread-ppo-team-s0" / bm.TRAIN_LOG).exists()  # never started
     assert os.path.isfile(RunPaths(str(bench / "spread-ppo-edrd-s0" / "ppo" / "spread_1"), "spread").interrupted_model)
+
+
+def test_an_interrupted_ray_grid_cancels_its_tasks_and_their_trains_save(tmp_path, tiny_demos):
+    # SIGTERM to the runner: the running Ray task is cancelled, its train saves a snapshot in the shared
+    # storage and stops; the queued task never starts; both cells are interrupted, the same command continues.
+    pytest.importorskip("ray", reason="the Ray executor needs the `cluster` extra: pip install -e '.[cluster]'")
+    import signal
+
+    bench, storage = tmp_path / "bench", tmp_path / "storage"
+    long_tiny = TINY.replace("-n 384", "-n 200000").replace("--eval-freq 192", "--eval-freq 0")
+    command = [sys.executable, "-m", "edrd_sb3.benchmark", "run", "-o", str(bench), "--env", "spread", "--reward",
+               "edrd", "team", "--seeds", "0", "--train-args", f"{long_tiny} --demos {tiny_demos}", "--no-progress",
+               "--ray-address", "local", "--jobs", "1", "--storage-path", str(storage)]
+    runner = start_runner_until_training(command, storage / "spread-ppo-edrd-s0" / bm.TRAIN_LOG)
+    runner.send_signal(signal.SIGTERM)
+    out, _ = runner.communicate(timeout=180)
+    assert runner.returncode == 130, out
+    assert "Interrupted" in out and "0 cells finished" in out and "2 left for the next invocation" in out
+    for cell in ("spread-ppo-edrd-s0", "spread-ppo-team-s0"):
+        assert yaml.safe_load(open(bench / cell / bm.CELL_STATE))["status"] == "interrupted"
+    assert not (storage / "spread-ppo-team-s0").exists()  # never started
+    assert os.path.isfile(RunPaths(str(storage / "spread-ppo-edrd-s0" / "ppo" / "spread_1"), "spread").interrupted_model)
+    assert not [line for line in os.popen("ps -eo args").read().splitlines() if str(storage) in line]  # no train left

@@ -15,6 +15,7 @@ train processes are asked to stop (each saves a snapshot at the end of its rollo
 
 import contextlib
 import dataclasses
+import functools
 import os
 import shlex
 import signal
@@ -334,7 +335,15 @@ def _wait_train(process: subprocess.Popen) -> int:
     with _RUNNING_LOCK:
         _RUNNING.add(process)
     try:
-        return process.wait()
+        try:
+            while True:  # a short timeout, not one blocking wait: a cancelled Ray task's KeyboardInterrupt must land
+                try:
+                    return process.wait(timeout=1.0)
+                except subprocess.TimeoutExpired:
+                    pass
+        except KeyboardInterrupt:  # raised here only in a Ray task that was cancelled: train saves, then stops
+            process.send_signal(signal.SIGTERM)
+            return process.wait()
     finally:
         with _RUNNING_LOCK:
             _RUNNING.discard(process)
@@ -585,6 +594,16 @@ def _ray_cell(cell: Cell, train_args: Sequence[str], storage: Optional[str]) -> 
         return execute_cell(cell, os.path.join(tmp, cell.name), train_args)
 
 
+def _cancelled_result(ray: Any, ref: Any) -> Dict[str, Any]:
+    """``ray.get`` of a cancelled cell's task: its result if it had finished, else :class:`CellInterrupted`."""
+    try:
+        return ray.get(ref)
+    except (ray.exceptions.TaskCancelledError, ray.exceptions.RayTaskError) as err:
+        if isinstance(err, ray.exceptions.RayTaskError) and not isinstance(err.cause, (CellInterrupted, KeyboardInterrupt)):
+            raise
+        raise CellInterrupted(f"cancelled ({type(err).__name__})") from err
+
+
 def run_ray(
     bench: str,
     grid: Grid,
@@ -617,16 +636,25 @@ def run_ray(
     storage = None if storage_path is None else os.path.abspath(storage_path)
     bar = _progress(len(cells) - len(result.pending), len(result.skipped), progress)
     try:
-        with bar:
+        with bar, _sigterm_as_interrupt():
             refs = {}
             for cell in todo:
                 write_state(bench, cell, "running", executor=f"ray:{address}")
                 refs[task.remote(cell, list(grid.train_args), storage)] = cell
             running = list(refs)
-            while running:
-                ready, running = ray.wait(running, num_returns=1)
-                _collect(bench, refs[ready[0]], lambda: ray.get(ready[0]), result)
-                bar.update(1)
+            try:
+                while running:
+                    ready, running = ray.wait(running, num_returns=1)
+                    _collect(bench, refs[ready[0]], lambda: ray.get(ready[0]), result)
+                    bar.update(1)
+            except KeyboardInterrupt:
+                result.interrupted = True
+                for ref in running:  # a running task gets KeyboardInterrupt: its train saves a snapshot and stops
+                    ray.cancel(ref)
+                print("\nInterrupted: the running cells save a snapshot and stop; run the same command again to "
+                      "continue (without --storage-path a cell's progress stays on its node).", file=sys.stderr)
+                for ref in running:
+                    _collect(bench, refs[ref], functools.partial(_cancelled_result, ray, ref), result)
     finally:
         if started_here:
             ray.shutdown()

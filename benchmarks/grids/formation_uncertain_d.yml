@@ -1,0 +1,22 @@
+# Issue 14: on formation-32-0.15 the discriminator separates expert from agent pairs almost perfectly
+# (D 0.94 / 0.04 at the end of rmappo + EDRD, seed 0), so the shares are ratios of near-zero scores and EDRD
+# (0 % success) loses to uniform shares (64 % / 3 %, seeds 0 / 1). Four ways to keep D uncertain, each against
+# the archived default run (benchmarks/results/formation_collisions): label smoothing (targets 0.75 / 0.25),
+# a 10x stronger R1 penalty, one discriminator update per rollout instead of 5, and 10 expert episodes of
+# demonstrations instead of Table 1's one (640 steps instead of 64).
+#   python -m edrd_sb3.benchmark run benchmarks/grids/formation_uncertain_d.yml --seeds 0 -o bench/formation_uncertain_d --jobs 2
+#   python -m edrd_sb3.benchmark report bench/formation_uncertain_d benchmarks/results/formation_collisions --curve-metric success
+envs: [formation-32-0.15]
+algos: [rmappo]
+rewards: [edrd]
+seeds: [0, 1]
+train_args: [--verbose, "0", --save-freq, "500000"]
+variants:
+  - name: smooth25
+    args: [-params, "edrd.label_smoothing:0.25"]
+  - name: gp100
+    args: [-params, "edrd.grad_penalty:100.0"]
+  - name: upd1
+    args: [-params, "edrd.n_updates:1"]
+  - name: demos640
+    args: [-params, "n_demos:640"]
