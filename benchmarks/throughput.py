@@ -5,12 +5,15 @@
     python benchmarks/throughput.py --algo mappo      # ppo vs mappo, both on the EDRD reward (--mode)
     python benchmarks/throughput.py --algo rmappo     # recurrent_ppo vs rmappo
     python benchmarks/throughput.py --env formation-32-0.15 --n-envs 32 --n-steps 48 --n-demos 64
+    python benchmarks/throughput.py --algo rmappo --chunk-length 16 --env formation-32-0.15 --n-envs 32 --n-steps 48 --n-demos 64
 
 Both models see the same VecEnv chain (make_vec_env -> EDRDRewardWrapper -> algo); the baseline
 uses ``mode="team"`` (the wrapper passes rewards through, the callback trains nothing). With
 ``--algo mappo`` / ``rmappo`` the two models are the IPPO algorithm and its centralised-critic
 version (make_vec_env(state_info=True) -> EDRDRewardWrapper -> CentralStateVecEnv), both with
-``--mode``. Chunks of
+``--mode``. With ``--chunk-length K`` the two models are the same recurrent algorithm training on
+sb3-contrib's sequences (whole episodes) and on sequences of K steps (zoo key ``chunk_length``,
+edrd_sb3/sb3/recurrent.py). Chunks of
 ``--chunk`` timesteps alternate between the two models so machine noise hits both alike; the
 ratio of median steps/s is what to read (absolute numbers drift on shared machines).
 
@@ -28,11 +31,12 @@ from stable_baselines3 import PPO
 
 from edrd_sb3 import CentralStateVecEnv, EDRDCallback, EDRDRewardWrapper, collect_demonstrations, make_vec_env
 from edrd_sb3.sb3.central_critic import CentralCriticPolicy, RecurrentCentralCriticPolicy
+from edrd_sb3.sb3.recurrent import chunk_training_sequences
 
 IPPO_OF = {"mappo": "ppo", "rmappo": "recurrent_ppo"}
 
 
-def build(env: str, mode: str, algo: str, n_envs: int, n_steps: int, demos, seed: int):
+def build(env: str, mode: str, algo: str, n_envs: int, n_steps: int, demos, seed: int, chunk_length: int = 0):
     central = algo in IPPO_OF
     venv, _ = make_vec_env(env, n_envs=n_envs, seed=seed, state_info=central)
     venv = EDRDRewardWrapper(venv, demos, mode=mode)
@@ -46,6 +50,8 @@ def build(env: str, mode: str, algo: str, n_envs: int, n_steps: int, demos, seed
             RecurrentCentralCriticPolicy if central else "MlpLstmPolicy", venv, n_steps=n_steps, batch_size=batch_size,
             policy_kwargs=dict(lstm_hidden_size=64), seed=seed,
         )
+    if chunk_length:
+        chunk_training_sequences(model, chunk_length)
     return model, EDRDCallback()
 
 
@@ -61,15 +67,23 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--env", default="spread", help="registered env")
     parser.add_argument("--n-demos", type=int, default=1000, help="expert joint steps for the discriminator")
+    parser.add_argument("--chunk-length", type=int, default=0, help="recurrent algos: whole-episode vs K-step sequences")
     args = parser.parse_args()
     th.set_num_threads(args.threads)
 
     demos = collect_demonstrations(args.env, args.n_demos, seed=args.seed, progress=False)
-    if args.algo in IPPO_OF:  # IPPO vs MAPPO on the same reward
-        arms = {IPPO_OF[args.algo]: (args.mode, IPPO_OF[args.algo]), args.algo: (args.mode, args.algo)}
+    if args.chunk_length:
+        if args.algo not in ("recurrent_ppo", "rmappo"):
+            parser.error("--chunk-length needs a recurrent algo (recurrent_ppo or rmappo)")
+        arms = {"episodes": (args.mode, args.algo, 0), f"chunks-{args.chunk_length}": (args.mode, args.algo, args.chunk_length)}
+    elif args.algo in IPPO_OF:  # IPPO vs MAPPO on the same reward
+        arms = {IPPO_OF[args.algo]: (args.mode, IPPO_OF[args.algo], 0), args.algo: (args.mode, args.algo, 0)}
     else:
-        arms = {mode: (mode, args.algo) for mode in ("team", "edrd")}
-    models = {name: build(args.env, mode, algo, args.n_envs, args.n_steps, demos, args.seed) for name, (mode, algo) in arms.items()}
+        arms = {mode: (mode, args.algo, 0) for mode in ("team", "edrd")}
+    models = {
+        name: build(args.env, mode, algo, args.n_envs, args.n_steps, demos, args.seed, chunk)
+        for name, (mode, algo, chunk) in arms.items()
+    }
     slots = next(iter(models.values()))[0].get_env().num_envs
     chunk = args.rollouts_per_chunk * args.n_steps * slots
     for model, callback in models.values():  # warm-up (first rollout, lazy initialisation)

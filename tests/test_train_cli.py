@@ -150,6 +150,27 @@ def test_recurrent_ppo_smoke_with_bc(tmp_path, tiny_demos):
     assert os.path.isfile(os.path.join(summary["run_folder"], "spread.zip"))
 
 
+def test_chunk_length_gives_fresh_and_continued_recurrent_runs_fixed_length_sequences(tmp_path, tiny_demos, monkeypatch):
+    from edrd_sb3.sb3.recurrent import ChunkedSequencesMixin
+
+    buffers = []
+    original = experiment.chunk_training_sequences
+
+    def record(model, chunk_length):
+        original(model, chunk_length)
+        buffers.append((type(model.rollout_buffer), model.rollout_buffer.chunk_length))
+
+    monkeypatch.setattr(experiment, "chunk_training_sequences", record)
+    extra = ("-params", "policy_kwargs.lstm_hidden_size:8", "chunk_length:8")
+    with monkeypatch.context() as patch:
+        patch.setattr(experiment, "StopOnRequestCallback", _RaiseAt)
+        first = run(tmp_path, tiny_demos, *extra, algo="recurrent_ppo")
+    second = train.main(["-i", first["run_folder"], "-f", str(tmp_path), "--verbose", "0", "--final-eval-episodes", "0", "--eval-freq", "0"])
+    assert second["num_timesteps"] == 4 * ROLLOUT
+    assert [(issubclass(cls, ChunkedSequencesMixin), k) for cls, k in buffers] == [(True, 8), (True, 8)]  # the buffer is not saved
+    assert yaml.safe_load(open(RunPaths(second["run_folder"], "spread").config))["chunk_length"] == 8
+
+
 def test_a2c_gail_smoke(tmp_path, tiny_demos):
     summary = run(tmp_path, tiny_demos, "--reward", "gail", algo="a2c", n=ROLLOUT)
     assert summary["reward"] == "gail" and summary["num_timesteps"] == ROLLOUT

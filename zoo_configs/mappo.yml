@@ -6,6 +6,8 @@
 # agent's own observation only: the same demos.npz serves both).
 # Where SB3 differs from the paper's MAPPO: value loss is MSE (paper: Huber, delta 10), and rewards are
 # normalised by VecNormalize, not by a value normaliser (PopArt); no clip_range_vf here (rmappo.yml has it).
+# With normalised rewards almost no value error exceeds 10, so Huber would change nothing
+# (measured: docs/results.md#huber-value-loss).
 default:
   policy: CentralCriticPolicy
   central_state: true

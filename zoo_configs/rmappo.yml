@@ -3,7 +3,10 @@
 # own the team's global state and the agent index; central_state: true as in mappo.yml). One recurrent
 # layer of 64 (sb3-contrib has LSTMs, not GRUs) and 2 fc layers of 64 after it, value clipping 0.2;
 # otherwise recurrent_ppo.yml's values. Where SB3 differs from the paper: MSE value loss (paper: Huber,
-# delta 10) and VecNormalize reward normalisation instead of a value normaliser (PopArt).
+# delta 10; no error exceeds 10 here: docs/results.md#huber-value-loss) and VecNormalize reward
+# normalisation instead of a value normaliser (PopArt). Training sequences are sb3-contrib's whole
+# episodes; `-params chunk_length:16` trains on 16-step chunks as the MAPPO reference does (2.2x faster on
+# formation early in training; its effect on learning is not measured yet: docs/results.md#recurrent-training-sequences).
 default:
   policy: RecurrentCentralCriticPolicy
   central_state: true

@@ -1,4 +1,5 @@
-"""The one module that touches private attributes of SuperSuit, Stable-Baselines3 and sb3-contrib.
+"""The one module that touches private attributes of SuperSuit, Stable-Baselines3 and sb3-contrib
+(and the one list of them: sb3/recurrent.py's buffer override is checked here too).
 
 Everything else in edrd_sb3 uses these named functions, so a dependency that changes shape breaks
 here, with a :class:`DependencyInternalsError` naming the installed versions and the missing
@@ -28,6 +29,9 @@ EXPECTED_INTERNALS: Tuple[Tuple[str, str, str, Tuple[str, ...]], ...] = (
         "__init__",
         ("lstm_hidden_state_shape", "lstm_critic", "critic"),
     ),
+    # sb3/recurrent.py overrides _get_samples (fixed-length training sequences) and reads these
+    ("sb3_contrib.common.recurrent.buffers", "RecurrentRolloutBuffer", "_get_samples", ("create_sequencers", "pad_and_flatten", "episode_starts")),
+    ("sb3_contrib.common.recurrent.buffers", "RecurrentDictRolloutBuffer", "_get_samples", ("create_sequencers", "pad_and_flatten", "episode_starts")),
 )
 
 

@@ -69,6 +69,11 @@ def canonical_algo(name: str) -> str:
     return canonical
 
 
+def is_recurrent_algo(name: str) -> bool:
+    """Whether the algorithm is RecurrentPPO (``recurrent_ppo``, ``rmappo``)."""
+    return ALGORITHMS[canonical_algo(name)] == "sb3_contrib:RecurrentPPO"
+
+
 def algo_class(name: str) -> Type[BaseAlgorithm]:
     """
     The SB3 / sb3-contrib class of an algorithm.

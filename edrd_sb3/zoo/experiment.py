@@ -35,6 +35,7 @@ from edrd_sb3.sb3.callbacks import EDRDCallback
 from edrd_sb3.sb3.central_state import CentralStateVecEnv
 from edrd_sb3.sb3.internals import check_dependency_internals
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
+from edrd_sb3.sb3.recurrent import chunk_training_sequences
 from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper, build_reward_model, uses_discriminator
 from edrd_sb3.sb3.team_evaluation import (
     EVAL_SEED_OFFSET, TEAM_RETURN, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy, nan_mean, nan_std,
@@ -309,7 +310,7 @@ class ExperimentManager:
         if self.resume is not None:
             model = algo.load(self.resume.snapshot.model, env=self.venv, **common)
             model.set_random_seed(args.seed + model.num_timesteps)
-            return model
+            return self._chunked(model)
         kwargs = hp.algo_kwargs(args.algo, hyperparams)
         policy = hp.policy(args.algo, hyperparams)
         if mask_slice(self.venv.observation_space) is not None and not (
@@ -319,7 +320,13 @@ class ExperimentManager:
                 f"The env's observations carry an action mask but `policy: {hyperparams.get('policy', 'MlpPolicy')}` "
                 "ignores it: use MaskedMlpPolicy / MaskedMlpLstmPolicy (or --algo mappo / rmappo)."
             )
-        return algo(policy, self.venv, seed=args.seed, **kwargs, **common)
+        return self._chunked(algo(policy, self.venv, seed=args.seed, **kwargs, **common))
+
+    def _chunked(self, model: BaseAlgorithm) -> BaseAlgorithm:
+        """The model, training on sequences of ``chunk_length`` steps where the zoo asks for it (not saved with it)."""
+        if self.hyperparams.get("chunk_length"):
+            chunk_training_sequences(model, int(self.hyperparams["chunk_length"]))
+        return model
 
     def _write_run_files(self) -> None:
         """``command.txt``, ``args.yml`` and ``config.yml``, atomically. A continued run records the run

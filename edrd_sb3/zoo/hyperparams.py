@@ -33,7 +33,7 @@ from edrd_sb3.zoo.parsing import parse_key_values, parse_literal, read_yaml_mapp
 # Keys of a zoo entry that are not constructor arguments of the algorithm.
 ZOO_KEYS = (
     "n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "n_demos", "bc_epochs", "vf_warmup_steps", "bc", "edrd",
-    "central_state",
+    "central_state", "chunk_length",
 )
 # The ``edrd:`` block: reward mode and decomposition (EDRDRewardWrapper), discriminator network
 # (DiscriminatorSet) and its buffer (EDRDRewardModel), and its training schedule (EDRDCallback).
@@ -59,7 +59,9 @@ BC_DEFAULTS: Dict[str, Any] = _defaults(behavior_clone, ("batch_size", "learning
 # Zoo-only keys that an entry may leave out: no warm start, no critic-only warm-up, local observations
 # only (central_state: true appends the team's global state for a centralised critic, see
 # edrd_sb3/sb3/central_state.py; the mappo/rmappo zoo files set it with their policy).
-ZOO_KEY_DEFAULTS: Dict[str, Any] = {"bc_epochs": 0, "vf_warmup_steps": 0, "central_state": False}
+# chunk_length > 0 (RecurrentPPO only): train on sequences of that many steps (edrd_sb3/sb3/recurrent.py)
+# instead of sb3-contrib's whole episodes.
+ZOO_KEY_DEFAULTS: Dict[str, Any] = {"bc_epochs": 0, "vf_warmup_steps": 0, "central_state": False, "chunk_length": 0}
 NORMALIZE_KEYS = ("norm_obs", "norm_reward", "clip_obs", "clip_reward", "gamma", "epsilon")
 # Constructor arguments set by train.py itself, never from the zoo.
 RESERVED_ALGO_ARGS = ("self", "policy", "env", "verbose", "seed", "device", "tensorboard_log", "_init_setup_model")
@@ -263,13 +265,18 @@ def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
     mode = hyperparams.get("edrd", {}).get("mode", "edrd")
     if mode not in REWARD_MODES:
         raise HyperparameterError(f"Unknown reward mode {mode!r}; choose one of {REWARD_MODES}.")
-    for key in ("n_envs", "n_timesteps", "n_demos", "bc_epochs", "vf_warmup_steps"):
+    for key in ("n_envs", "n_timesteps", "n_demos", "bc_epochs", "vf_warmup_steps", "chunk_length"):
         value = hyperparams.get(key)
         if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0):
             hint = " (YAML reads 1e6 as a string: write 1.0e+6 or 1000000)" if isinstance(value, str) else ""
             raise HyperparameterError(f"`{key}` must be a non-negative number, got {value!r}{hint}.")
     if int(hyperparams.get("n_envs", 1)) < 1:
         raise HyperparameterError("`n_envs` must be at least 1.")
+    if hyperparams.get("chunk_length") and not policies.is_recurrent_algo(algo):
+        raise HyperparameterError(
+            f"`chunk_length` cuts the training sequences of a recurrent policy; {canonical_algo(algo)} has none "
+            "(use --algo recurrent_ppo or rmappo, or leave chunk_length out)."
+        )
     for key in ("policy_kwargs", "env_kwargs"):
         if not isinstance(hyperparams.get(key) or {}, dict):
             raise HyperparameterError(f"`{key}` must be a mapping such as {{'net_arch': [64, 64]}}, got {hyperparams[key]!r}.")
