@@ -71,3 +71,25 @@ def test_chunk_length_is_checked():
     ppo = PPO("MlpPolicy", make_gym_vec_env("CartPole-v1", n_envs=1), n_steps=16, batch_size=16, device="cpu")
     with pytest.raises(TypeError, match="recurrent rollout buffer"):
         chunk_training_sequences(ppo, 8)
+
+
+def first_minibatch_gradient(chunk_length):
+    """Gradient of a PPO-like loss on the first minibatch of a fresh rollout (same minibatch for every chunking)."""
+    model = fresh_rollout(chunk_length)
+    np.random.seed(0)
+    data = next(iter(model.rollout_buffer.get(64)))
+    values, log_prob, _ = model.policy.evaluate_actions(data.observations, data.actions.flatten(), data.lstm_states, data.episode_starts)
+    mask = data.mask > 1e-8
+    loss = (log_prob[mask] * data.advantages[mask]).mean() + (values.flatten()[mask] - data.returns[mask]).pow(2).mean()
+    model.policy.zero_grad()
+    loss.backward()
+    return th.cat([p.grad.flatten() for p in model.policy.parameters() if p.grad is not None])
+
+
+def test_whole_rollout_rows_give_the_episodes_gradients_and_short_chunks_truncate_them():
+    # no gradient crosses an episode start (the states are multiplied by 0 there), so sequences of a whole
+    # rollout row (chunk_length = n_steps, the zoo's "rollout") train exactly as sb3-contrib's episodes do
+    episodes = first_minibatch_gradient(0)
+    scale = episodes.abs().max()
+    assert (first_minibatch_gradient(64) - episodes).abs().max() < 1e-5 * scale
+    assert (first_minibatch_gradient(8) - episodes).abs().max() > 1e-3 * scale

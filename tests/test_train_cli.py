@@ -161,14 +161,15 @@ def test_chunk_length_gives_fresh_and_continued_recurrent_runs_fixed_length_sequ
         buffers.append((type(model.rollout_buffer), model.rollout_buffer.chunk_length))
 
     monkeypatch.setattr(experiment, "chunk_training_sequences", record)
-    extra = ("-params", "policy_kwargs.lstm_hidden_size:8", "chunk_length:8")
+    extra = ("-params", "policy_kwargs.lstm_hidden_size:8", "chunk_length:rollout")
     with monkeypatch.context() as patch:
         patch.setattr(experiment, "StopOnRequestCallback", _RaiseAt)
         first = run(tmp_path, tiny_demos, *extra, algo="recurrent_ppo")
     second = train.main(["-i", first["run_folder"], "-f", str(tmp_path), "--verbose", "0", "--final-eval-episodes", "0", "--eval-freq", "0"])
     assert second["num_timesteps"] == 4 * ROLLOUT
-    assert [(issubclass(cls, ChunkedSequencesMixin), k) for cls, k in buffers] == [(True, 8), (True, 8)]  # the buffer is not saved
-    assert yaml.safe_load(open(RunPaths(second["run_folder"], "spread").config))["chunk_length"] == 8
+    # "rollout" = n_steps (32 here), on the fresh and on the continued model (the buffer is not saved)
+    assert [(issubclass(cls, ChunkedSequencesMixin), k) for cls, k in buffers] == [(True, 32), (True, 32)]
+    assert yaml.safe_load(open(RunPaths(second["run_folder"], "spread").config))["chunk_length"] == "rollout"
 
 
 def test_a2c_gail_smoke(tmp_path, tiny_demos):

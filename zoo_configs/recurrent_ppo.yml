@@ -3,6 +3,7 @@
 # lstm_hidden_size is 64. Slower than PPO on CPU (measured: docs/results.md#throughput).
 default:
   policy: MlpLstmPolicy
+  chunk_length: rollout    # whole rollout rows, not padded episodes: same gradients (docs/results.md#recurrent-training-sequences)
   n_envs: 16
   n_timesteps: 1000000
   n_steps: 128

@@ -4,12 +4,14 @@
 # layer of 64 (sb3-contrib has LSTMs, not GRUs) and 2 fc layers of 64 after it, value clipping 0.2;
 # otherwise recurrent_ppo.yml's values. Where SB3 differs from the paper: MSE value loss (paper: Huber,
 # delta 10; no error exceeds 10 here: docs/results.md#huber-value-loss) and VecNormalize reward
-# normalisation instead of a value normaliser (PopArt). Training sequences are sb3-contrib's whole
-# episodes; `-params chunk_length:16` trains on 16-step chunks as the MAPPO reference does (2.2x faster on
-# formation early in training; its effect on learning is not measured yet: docs/results.md#recurrent-training-sequences).
+# normalisation instead of a value normaliser (PopArt). chunk_length: rollout trains on whole rollout rows,
+# not sb3-contrib's padded episode sequences: the same gradients, less compute where episodes are short
+# (docs/results.md#recurrent-training-sequences); 16 would truncate them at 16 steps as the MAPPO reference
+# does (measured worse on formation, one seed); 0 gives sb3-contrib's sequences.
 default:
   policy: RecurrentCentralCriticPolicy
   central_state: true
+  chunk_length: rollout
   n_envs: 16
   n_timesteps: 1000000
   n_steps: 128

@@ -324,8 +324,9 @@ class ExperimentManager:
 
     def _chunked(self, model: BaseAlgorithm) -> BaseAlgorithm:
         """The model, training on sequences of ``chunk_length`` steps where the zoo asks for it (not saved with it)."""
-        if self.hyperparams.get("chunk_length"):
-            chunk_training_sequences(model, int(self.hyperparams["chunk_length"]))
+        chunk_length = self.hyperparams.get("chunk_length")
+        if chunk_length:
+            chunk_training_sequences(model, model.n_steps if chunk_length == hp.CHUNK_ROLLOUT else int(chunk_length))
         return model
 
     def _write_run_files(self) -> None:

@@ -59,8 +59,10 @@ BC_DEFAULTS: Dict[str, Any] = _defaults(behavior_clone, ("batch_size", "learning
 # Zoo-only keys that an entry may leave out: no warm start, no critic-only warm-up, local observations
 # only (central_state: true appends the team's global state for a centralised critic, see
 # edrd_sb3/sb3/central_state.py; the mappo/rmappo zoo files set it with their policy).
-# chunk_length > 0 (RecurrentPPO only): train on sequences of that many steps (edrd_sb3/sb3/recurrent.py)
-# instead of sb3-contrib's whole episodes.
+# chunk_length (RecurrentPPO only, edrd_sb3/sb3/recurrent.py): 0 trains on sb3-contrib's sequences (whole
+# episodes, padded); K > 0 on K-step sequences (gradients truncated at K); "rollout" on whole rollout rows
+# (K = n_steps: the same gradients as whole episodes, without the padding).
+CHUNK_ROLLOUT = "rollout"
 ZOO_KEY_DEFAULTS: Dict[str, Any] = {"bc_epochs": 0, "vf_warmup_steps": 0, "central_state": False, "chunk_length": 0}
 NORMALIZE_KEYS = ("norm_obs", "norm_reward", "clip_obs", "clip_reward", "gamma", "epsilon")
 # Constructor arguments set by train.py itself, never from the zoo.
@@ -265,7 +267,10 @@ def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
     mode = hyperparams.get("edrd", {}).get("mode", "edrd")
     if mode not in REWARD_MODES:
         raise HyperparameterError(f"Unknown reward mode {mode!r}; choose one of {REWARD_MODES}.")
-    for key in ("n_envs", "n_timesteps", "n_demos", "bc_epochs", "vf_warmup_steps", "chunk_length"):
+    chunk_length = hyperparams.get("chunk_length", 0)
+    if chunk_length != CHUNK_ROLLOUT and (isinstance(chunk_length, bool) or not isinstance(chunk_length, int) or chunk_length < 0):
+        raise HyperparameterError(f"`chunk_length` must be a number of steps (0: whole episodes) or {CHUNK_ROLLOUT!r}, got {chunk_length!r}.")
+    for key in ("n_envs", "n_timesteps", "n_demos", "bc_epochs", "vf_warmup_steps"):
         value = hyperparams.get(key)
         if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0):
             hint = " (YAML reads 1e6 as a string: write 1.0e+6 or 1000000)" if isinstance(value, str) else ""

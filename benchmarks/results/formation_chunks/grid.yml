@@ -1,0 +1,18 @@
+algos:
+- rmappo
+envs:
+- formation-32-0.15
+rewards:
+- team
+seeds:
+- 0
+train_args:
+- --verbose
+- '0'
+- --save-freq
+- '500000'
+variants:
+- args:
+  - -params
+  - chunk_length:16
+  name: chunk16
