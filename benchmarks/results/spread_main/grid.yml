@@ -7,8 +7,10 @@ rewards:
 - uniform
 - team
 seeds:
-- 3
+- 1
+- 2
 - 4
+- 0
 train_args:
 - --verbose
 - '0'

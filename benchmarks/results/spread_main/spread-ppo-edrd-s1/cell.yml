@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -21.587834936333778
+n_demos: null
+reward: edrd
+run_folder: /work/bench/spread_main/spread-ppo-edrd-s1/ppo/spread_1
+seed: 1
+status: done
+updated: '2026-12-16T19:24:58Z'
+variant: default
+variant_args: []
+wall_time_s: 2300.1

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -22.19217963794964
+n_demos: null
+reward: edrd
+run_folder: /work/bench/spread_main/spread-ppo-edrd-s2/ppo/spread_1
+seed: 2
+status: done
+updated: '2026-12-16T20:27:12Z'
+variant: default
+variant_args: []
+wall_time_s: 1969.1

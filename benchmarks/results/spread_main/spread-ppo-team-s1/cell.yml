@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -35.66867929417672
+n_demos: null
+reward: team
+run_folder: /work/bench/spread_main/spread-ppo-team-s1/ppo/spread_1
+seed: 1
+status: done
+updated: '2026-12-16T19:54:13Z'
+variant: default
+variant_args: []
+wall_time_s: 1883.1

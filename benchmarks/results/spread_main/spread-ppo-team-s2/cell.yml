@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -33.7170131578268
+n_demos: null
+reward: team
+run_folder: /work/bench/spread_main/spread-ppo-team-s2/ppo/spread_1
+seed: 2
+status: done
+updated: '2026-12-16T20:59:44Z'
+variant: default
+variant_args: []
+wall_time_s: 1940.8

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -49.769086539536374
+n_demos: null
+reward: uniform
+run_folder: /work/bench/spread_main/spread-ppo-uniform-s1/ppo/spread_1
+seed: 1
+status: done
+updated: '2026-12-16T19:22:39Z'
+variant: default
+variant_args: []
+wall_time_s: 2162.3

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -27.44764962898359
+n_demos: null
+reward: uniform
+run_folder: /work/bench/spread_main/spread-ppo-uniform-s2/ppo/spread_1
+seed: 2
+status: done
+updated: '2026-12-16T20:28:09Z'
+variant: default
+variant_args: []
+wall_time_s: 1897.9
