@@ -335,15 +335,14 @@ def _wait_train(process: subprocess.Popen) -> int:
     with _RUNNING_LOCK:
         _RUNNING.add(process)
     try:
-        try:
-            while True:  # a short timeout, not one blocking wait: a cancelled Ray task's KeyboardInterrupt must land
-                try:
-                    return process.wait(timeout=1.0)
-                except subprocess.TimeoutExpired:
-                    pass
-        except KeyboardInterrupt:  # raised here only in a Ray task that was cancelled: train saves, then stops
-            process.send_signal(signal.SIGTERM)
-            return process.wait()
+        while True:  # a short timeout, not one blocking wait: a cancelled Ray task's KeyboardInterrupt must land
+            try:
+                return process.wait(timeout=1.0)
+            except subprocess.TimeoutExpired:
+                continue
+            except KeyboardInterrupt:  # raised here only in a Ray task that was cancelled: train saves, then stops
+                process.send_signal(signal.SIGTERM)
+                return process.wait()
     finally:
         with _RUNNING_LOCK:
             _RUNNING.discard(process)
@@ -652,7 +651,7 @@ def run_ray(
                 for ref in running:  # a running task gets KeyboardInterrupt: its train saves a snapshot and stops
                     ray.cancel(ref)
                 print("\nInterrupted: the running cells save a snapshot and stop; run the same command again to "
-                      "continue (without --storage-path a cell's progress stays on its node).", file=sys.stderr)
+                      "continue (without --storage-path they start over).", file=sys.stderr)
                 for ref in running:
                     _collect(bench, refs[ref], functools.partial(_cancelled_result, ray, ref), result)
     finally:
