@@ -229,6 +229,34 @@ def test_optuna_prunes_on_the_evaluations(tmp_path, tiny_demos, monkeypatch):
     assert "best_value" not in result
 
 
+def test_an_interrupted_trial_fails_and_stops_the_study(tmp_path, tiny_demos, monkeypatch):
+    pytest.importorskip("optuna", reason="HPO needs the `hpo` extra: pip install -e '.[hpo]'")
+    from edrd_sb3.zoo import experiment
+    from edrd_sb3.zoo.snapshots import StopOnRequestCallback
+
+    class CtrlCInSecondRollout(StopOnRequestCallback):
+        def _on_step(self) -> bool:
+            if self.num_timesteps >= 192 + 60:  # 6 slots x 32 steps per rollout
+                raise KeyboardInterrupt
+            return super()._on_step()
+
+    monkeypatch.setattr(experiment, "StopOnRequestCallback", CtrlCInSecondRollout)
+    storage = str(tmp_path / "study.log")
+    result = train.main(OPTIMIZE + ["--demos", tiny_demos, "-f", str(tmp_path), "--n-trials", "3", "--pruner", "none",
+                                    "--storage", storage, "--study-name", "s"])
+    assert result["interrupted"] == "KeyboardInterrupt" and "best_value" not in result
+    # the partial run's evaluation is not recorded as the trial's value, and no further trial started
+    rows = list(csv.DictReader(open(result["trials_csv"])))
+    assert [(r["state"], r["value"]) for r in rows] == [("FAIL", "")]
+    assert os.path.exists(RunPaths(_only_run(tmp_path / "optimize" / "s" / "trial_0"), "spread").interrupted_model)
+
+
+def _only_run(folder) -> str:
+    (algo,) = os.listdir(folder)
+    (run,) = os.listdir(os.path.join(folder, algo))
+    return os.path.join(folder, algo, run)
+
+
 def test_tsne_writes_a_png(local_bench, tmp_path):
     pytest.importorskip("sklearn", reason="t-SNE needs the `analysis` extra: pip install -e '.[analysis]'")
     runs = [os.path.join(local_bench["bench"], "spread-ppo-edrd-s0", "ppo", "spread_1"),

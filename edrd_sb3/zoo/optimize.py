@@ -25,6 +25,10 @@ from edrd_sb3.zoo.benchmark import require
 from edrd_sb3.zoo.experiment import ExperimentManager, resolve_hyperparams
 
 
+class TrialInterrupted(Exception):
+    """A trial's run was stopped by Ctrl-C or SIGTERM: Optuna marks the trial FAIL and the study stops."""
+
+
 class TrialEvalCallback(TeamEvalCallback):
     """
     :class:`TeamEvalCallback` that reports each evaluation's mean true team return to an Optuna trial
@@ -226,6 +230,8 @@ def optimize(args: argparse.Namespace, argv: Sequence[str]) -> Dict[str, Any]:
         manager.setup()
         manager.learn()
         manager.finish()
+        if manager.interrupted:  # a partial run's value is not the trial's: FAIL it, run no further trial
+            raise TrialInterrupted(manager.interrupted, trial.number)
         callback = manager.eval_callback
         if callback.is_pruned:
             raise optuna.TrialPruned()
@@ -233,10 +239,18 @@ def optimize(args: argparse.Namespace, argv: Sequence[str]) -> Dict[str, Any]:
             callback.evaluate()  # a budget shorter than one evaluation period still gets a value
         return float(callback.last_mean_reward)
 
-    study.optimize(objective, n_trials=int(args.n_trials), gc_after_trial=True)
+    interrupted: Optional[str] = None
+    try:
+        study.optimize(objective, n_trials=int(args.n_trials), gc_after_trial=True)
+    except TrialInterrupted as stop:
+        interrupted, stopped_trial = stop.args
     csv_path = write_trials_csv(os.path.join(folder, "trials.csv"), study)
     complete = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
-    result: Dict[str, Any] = {"study_name": study_name, "n_trials": len(study.trials), "trials_csv": csv_path}
+    result: Dict[str, Any] = {"study_name": study_name, "n_trials": len(study.trials), "trials_csv": csv_path,
+                              "interrupted": interrupted}
+    if interrupted:
+        print(f"\nInterrupted ({interrupted}): trial {stopped_trial} is marked FAIL (the samplers skip it). "
+              f"The same command continues the study{'' if args.storage else ' once given --storage'}.")
     if not complete:
         print(f"No trial of {study_name} has completed yet; all trials: {csv_path}")
         return result
