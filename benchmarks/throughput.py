@@ -6,6 +6,7 @@
     python benchmarks/throughput.py --algo rmappo     # recurrent_ppo vs rmappo
     python benchmarks/throughput.py --env formation-32-0.15 --n-envs 32 --n-steps 48 --n-demos 64
     python benchmarks/throughput.py --algo rmappo --chunk-length 16 --env formation-32-0.15 --n-envs 32 --n-steps 48 --n-demos 64
+    python benchmarks/throughput.py --stock-mpe2 --env spread   # mpe2's own parallel_env vs MPEParallelEnv
 
 Both models see the same VecEnv chain (make_vec_env -> EDRDRewardWrapper -> algo); the baseline
 uses ``mode="team"`` (the wrapper passes rewards through, the callback trains nothing). With
@@ -13,7 +14,9 @@ uses ``mode="team"`` (the wrapper passes rewards through, the callback trains no
 version (make_vec_env(state_info=True) -> EDRDRewardWrapper -> CentralStateVecEnv), both with
 ``--mode``. With ``--chunk-length K`` the two models are the same recurrent algorithm training on
 sb3-contrib's sequences (whole episodes) and on sequences of K steps (zoo key ``chunk_length``,
-edrd_sb3/sb3/recurrent.py). Chunks of
+edrd_sb3/sb3/recurrent.py). With ``--stock-mpe2`` the two models are the same algorithm and mode, on
+mpe2's own ``parallel_env`` (PettingZoo's AEC-to-parallel conversion) and on the registered env
+(:class:`edrd_sb3.envs.mpe.MPEParallelEnv`). Chunks of
 ``--chunk`` timesteps alternate between the two models so machine noise hits both alike; the
 ratio of median steps/s is what to read (absolute numbers drift on shared machines).
 
@@ -21,6 +24,7 @@ Results: docs/results.md#throughput
 """
 
 import argparse
+import functools
 import sys
 import time
 
@@ -55,6 +59,16 @@ def build(env: str, mode: str, algo: str, n_envs: int, n_steps: int, demos, seed
     return model, EDRDCallback()
 
 
+def stock_mpe2_factory(env: str):
+    """mpe2's own ``parallel_env`` of a registered MPE env, with the registered defaults."""
+    from mpe2 import simple_speaker_listener_v4, simple_spread_v4
+
+    from edrd_sb3.envs import get_env_spec
+
+    module = {"spread": simple_spread_v4, "communication": simple_speaker_listener_v4}[env]
+    return functools.partial(module.parallel_env, **get_env_spec(env).default_kwargs)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--algo", choices=["ppo", "recurrent_ppo", "mappo", "rmappo"], default="ppo")
@@ -68,6 +82,7 @@ def main() -> None:
     parser.add_argument("--env", default="spread", help="registered env")
     parser.add_argument("--n-demos", type=int, default=1000, help="expert joint steps for the discriminator")
     parser.add_argument("--chunk-length", type=int, default=0, help="recurrent algos: whole-episode vs K-step sequences")
+    parser.add_argument("--stock-mpe2", action="store_true", help="MPE envs: mpe2's own parallel_env vs MPEParallelEnv")
     args = parser.parse_args()
     th.set_num_threads(args.threads)
 
@@ -75,14 +90,17 @@ def main() -> None:
     if args.chunk_length:
         if args.algo not in ("recurrent_ppo", "rmappo"):
             parser.error("--chunk-length needs a recurrent algo (recurrent_ppo or rmappo)")
-        arms = {"episodes": (args.mode, args.algo, 0), f"chunks-{args.chunk_length}": (args.mode, args.algo, args.chunk_length)}
+        arms = {"episodes": (args.env, args.mode, args.algo, 0),
+                f"chunks-{args.chunk_length}": (args.env, args.mode, args.algo, args.chunk_length)}
+    elif args.stock_mpe2:
+        arms = {"stock-mpe2": (stock_mpe2_factory(args.env), args.mode, args.algo, 0), "adapter": (args.env, args.mode, args.algo, 0)}
     elif args.algo in IPPO_OF:  # IPPO vs MAPPO on the same reward
-        arms = {IPPO_OF[args.algo]: (args.mode, IPPO_OF[args.algo], 0), args.algo: (args.mode, args.algo, 0)}
+        arms = {IPPO_OF[args.algo]: (args.env, args.mode, IPPO_OF[args.algo], 0), args.algo: (args.env, args.mode, args.algo, 0)}
     else:
-        arms = {mode: (mode, args.algo, 0) for mode in ("team", "edrd")}
+        arms = {mode: (args.env, mode, args.algo, 0) for mode in ("team", "edrd")}
     models = {
-        name: build(args.env, mode, algo, args.n_envs, args.n_steps, demos, args.seed, chunk)
-        for name, (mode, algo, chunk) in arms.items()
+        name: build(env, mode, algo, args.n_envs, args.n_steps, demos, args.seed, chunk)
+        for name, (env, mode, algo, chunk) in arms.items()
     }
     slots = next(iter(models.values()))[0].get_env().num_envs
     chunk = args.rollouts_per_chunk * args.n_steps * slots

@@ -12,6 +12,39 @@ def test_parallel_api(name):
     parallel_api_test(make_parallel_env(name), num_cycles=30)
 
 
+@pytest.mark.parametrize("name", ["spread", "communication"])
+def test_mpe_adapter_gives_pettingzoos_parallel_env_bit_for_bit(name):
+    """MPEParallelEnv skips PettingZoo's per-agent cycle; it must not change a single number."""
+    import numpy as np
+    from mpe2 import simple_speaker_listener_v4, simple_spread_v4
+
+    from edrd_sb3.envs import mpe
+
+    kwargs = {**get_env_spec(name).default_kwargs, "max_cycles": 7}
+    stock = {"spread": simple_spread_v4, "communication": simple_speaker_listener_v4}[name].parallel_env(**kwargs)
+    fast = {"spread": mpe.make_spread, "communication": mpe.make_communication}[name](**kwargs)
+    rng = np.random.default_rng(0)
+    for episode in range(3):
+        outputs = [env.reset(seed=episode) for env in (stock, fast)]
+        while True:
+            (stock_obs, *stock_rest), (fast_obs, *fast_rest) = outputs
+            assert list(stock_obs) == list(fast_obs) and stock.agents == fast.agents
+            assert all(np.array_equal(stock_obs[a], fast_obs[a]) and fast_obs[a].dtype == np.float32 for a in stock_obs)
+            assert [dict(part) for part in stock_rest] == [dict(part) for part in fast_rest]  # rewards, ends, infos
+            assert np.array_equal(stock.state(), fast.state())
+            if not fast.agents:
+                break
+            actions = {a: int(rng.integers(stock.action_space(a).n)) for a in stock.agents}
+            outputs = [env.step(actions) for env in (stock, fast)]
+        assert len(outputs[1]) == 5 and all(outputs[1][3].values())  # each episode ends at its time limit
+    with pytest.raises(ValueError, match="outside its action space"):
+        fast.reset(seed=0)
+        fast.step({a: 99 for a in fast.agents})
+    with pytest.raises(RuntimeError, match="call reset"):
+        for _ in range(8):
+            fast.step({a: 0 for a in fast.possible_agents})
+
+
 def test_spread_defaults_are_the_papers_task():
     env = make_parallel_env("spread")
     assert env.possible_agents == ["agent_0", "agent_1", "agent_2"]

@@ -1,25 +1,87 @@
 """The MPE tasks of the paper (via the ``mpe2`` package) and their evaluation metrics."""
 
-from typing import Dict
+from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
-from pettingzoo.utils.env import ParallelEnv
+from pettingzoo.utils.env import AECEnv, ParallelEnv
 
 from edrd_sb3.envs.registry import EnvSpec, register_env
 
 COVER_RADIUS = 0.1  # a landmark counts as covered when an agent is this close (mpe2's own threshold)
 
 
+class MPEParallelEnv(ParallelEnv):
+    """
+    An mpe2 env as a ParallelEnv: one ``step`` steps every agent of the raw AEC env in turn and then
+    observes each agent once. These are the calls PettingZoo's ``aec_to_parallel`` makes through mpe2's
+    ``parallel_env`` (same order, so bit-identical observations and rewards: ``tests/test_envs.py``),
+    without its wrapper chain and its extra observation per agent and step (``last()``), which took
+    more than half of a spread training run's time.
+
+    :param aec_env: an unwrapped mpe2 env (``simple_spread_v4.raw_env(...)``)
+    """
+
+    def __init__(self, aec_env: AECEnv):
+        self.aec_env = aec_env
+        self.metadata = aec_env.metadata
+        self.render_mode = aec_env.render_mode
+        self.possible_agents = list(aec_env.possible_agents)
+        self.agents: list = []
+
+    @property
+    def unwrapped(self) -> AECEnv:
+        return self.aec_env
+
+    def observation_space(self, agent: str):
+        return self.aec_env.observation_space(agent)
+
+    def action_space(self, agent: str):
+        return self.aec_env.action_space(agent)
+
+    def reset(self, seed: Optional[int] = None, options: Optional[dict] = None) -> Tuple[Dict[str, Any], Dict[str, Any]]:
+        self.aec_env.reset(seed=seed, options=options)
+        self.agents = list(self.aec_env.agents)
+        return {a: self.aec_env.observe(a) for a in self.agents}, dict(self.aec_env.infos)
+
+    def step(self, actions: Dict[str, Any]):
+        env = self.aec_env
+        if not self.agents:
+            raise RuntimeError("step() on an MPE episode that has ended (or never started); call reset() first.")
+        for agent in self.agents:
+            action = actions[agent]
+            space = env.action_space(agent)
+            if env.continuous_actions:
+                action = np.clip(action, space.low, space.high)  # as mpe2's ClipOutOfBoundsWrapper
+            elif not space.contains(action):
+                raise ValueError(f"Action {action!r} of {agent} is outside its action space {space}.")
+            env.step(action)
+        terminations, truncations = dict(env.terminations), dict(env.truncations)
+        observations = {a: env.observe(a) for a in self.agents}
+        rewards = {a: env.rewards[a] for a in self.agents}
+        if any(terminations.values()) or any(truncations.values()):
+            self.agents = []  # mpe2 ends every agent's episode at the same step
+        return observations, rewards, terminations, truncations, dict(env.infos)
+
+    def state(self) -> np.ndarray:
+        return self.aec_env.state()
+
+    def render(self) -> Any:
+        return self.aec_env.render()
+
+    def close(self) -> None:
+        self.aec_env.close()
+
+
 def make_spread(**kwargs) -> ParallelEnv:
     from mpe2 import simple_spread_v4
 
-    return simple_spread_v4.parallel_env(**kwargs)
+    return MPEParallelEnv(simple_spread_v4.raw_env(**kwargs))
 
 
 def make_communication(**kwargs) -> ParallelEnv:
     from mpe2 import simple_speaker_listener_v4
 
-    return simple_speaker_listener_v4.parallel_env(**kwargs)
+    return MPEParallelEnv(simple_speaker_listener_v4.raw_env(**kwargs))
 
 
 def spread_metrics(env: ParallelEnv) -> Dict[str, float]:
