@@ -268,6 +268,16 @@ def test_tsne_writes_a_png(local_bench, tmp_path):
     assert report.energy_distance(np.zeros((5, 2)), np.zeros((4, 2))) == pytest.approx(0.0)
 
 
+def test_grid_yml_of_a_folder_run_in_several_sittings_lists_every_seed(tmp_path):
+    base = {"envs": ["spread"], "rewards": ["edrd", "team"]}
+    bm.save_grid(str(tmp_path), bm.grid_from_dict({**base, "seeds": [1, 2]}))
+    bm.save_grid(str(tmp_path), bm.grid_from_dict({**base, "seeds": [2, 0]}))
+    saved = bm.load_grid(str(tmp_path / "grid.yml"))
+    assert saved.seeds == [1, 2, 0] and len(saved.cells()) == 6
+    bm.save_grid(str(tmp_path), bm.grid_from_dict({**base, "rewards": ["uniform"], "seeds": [5]}))  # another grid
+    assert bm.load_grid(str(tmp_path / "grid.yml")).seeds == [5]
+
+
 def test_a_cell_waiting_for_a_job_slot_is_queued_not_running(tmp_path, monkeypatch):
     from edrd_sb3.zoo import benchmark as bm
 

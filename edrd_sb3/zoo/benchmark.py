@@ -436,8 +436,17 @@ def record_result(bench: str, cell: Cell, result: Mapping[str, Any]) -> None:
 
 
 def save_grid(bench: str, grid: Grid) -> None:
-    """Keep the grid beside its cells (``grid.yml``; cells of earlier grids in the folder stay)."""
-    atomic_write_text(os.path.join(bench, GRID_FILE), hp.dump_yaml(grid.to_dict()))
+    """
+    Keep the grid beside its cells (``grid.yml``; cells of earlier grids in the folder stay). A grid that
+    differs from the saved one only in its seeds (``--seeds 3 4`` after ``--seeds 0 1 2``) adds them, so
+    ``grid.yml`` (and an archive of the folder) still describes every cell; any other grid replaces it.
+    """
+    path = os.path.join(bench, GRID_FILE)
+    new = yaml.safe_load(hp.dump_yaml(grid.to_dict()))  # as it reads back (lists, not tuples)
+    old = read_yaml(path)
+    if old and {k: v for k, v in old.items() if k != "seeds"} == {k: v for k, v in new.items() if k != "seeds"}:
+        new["seeds"] = list(old.get("seeds") or []) + [s for s in new["seeds"] if s not in (old.get("seeds") or [])]
+    atomic_write_text(path, hp.dump_yaml(new))
 
 
 def finished_run_folders(bench: str) -> List[str]:

@@ -7,10 +7,11 @@ rewards:
 - uniform
 - team
 seeds:
+- 0
 - 1
 - 2
+- 3
 - 4
-- 0
 train_args:
 - --verbose
 - '0'

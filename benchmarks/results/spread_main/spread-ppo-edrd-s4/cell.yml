@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -22.963636381869648
+n_demos: null
+reward: edrd
+run_folder: /work/bench/spread_main/spread-ppo-edrd-s4/ppo/spread_1
+seed: 4
+status: done
+updated: '2026-12-17T06:23:57Z'
+variant: default
+variant_args: []
+wall_time_s: 1152.5

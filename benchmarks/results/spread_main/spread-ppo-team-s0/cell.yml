@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -48.39538526876591
+n_demos: null
+reward: team
+run_folder: /work/bench/spread_main/spread-ppo-team-s0/ppo/spread_1
+seed: 0
+status: done
+updated: '2026-12-17T06:04:36Z'
+variant: default
+variant_args: []
+wall_time_s: 1624.9

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -23.783293517333483
+n_demos: null
+reward: team
+run_folder: /work/bench/spread_main/spread-ppo-team-s4/ppo/spread_1
+seed: 4
+status: done
+updated: '2026-12-17T06:42:13Z'
+variant: default
+variant_args: []
+wall_time_s: 1126.9

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -35.907430113372385
+n_demos: null
+reward: uniform
+run_folder: /work/bench/spread_main/spread-ppo-uniform-s4/ppo/spread_1
+seed: 4
+status: done
+updated: '2026-12-17T06:23:17Z'
+variant: default
+variant_args: []
+wall_time_s: 1101.4
