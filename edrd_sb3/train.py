@@ -98,6 +98,8 @@ def make_parser() -> argparse.ArgumentParser:
     hpo.add_argument("--n-startup-trials", type=int, default=5, help="trials before the sampler and pruner act")
     hpo.add_argument("--n-evaluations", type=int, default=10, help="periodic evaluations per trial (pruning points)")
     hpo.add_argument("--storage", default=None, help="journal file path or RDB URL shared by cooperating processes")
+    hpo.add_argument("--enqueue-default", action="store_true",
+                     help="make the zoo entry's own values a trial of the study (once), as the baseline at the same budget")
     hpo.add_argument("--study-name", default=None, help="study name (default: <algo>_<env>)")
     return parser
 

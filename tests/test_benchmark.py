@@ -229,6 +229,26 @@ def test_optuna_prunes_on_the_evaluations(tmp_path, tiny_demos, monkeypatch):
     assert "best_value" not in result
 
 
+def test_enqueue_default_makes_the_zoo_values_the_first_trial_once(tmp_path, tiny_demos):
+    optuna = pytest.importorskip("optuna", reason="HPO needs the `hpo` extra: pip install -e '.[hpo]'")
+    from edrd_sb3.zoo import hyperparams as hp
+    from edrd_sb3.zoo import optimize
+
+    storage = str(tmp_path / "study.log")
+    common = OPTIMIZE + ["--demos", tiny_demos, "-f", str(tmp_path), "--storage", storage, "--study-name", "d",
+                         "--pruner", "none", "--enqueue-default"]
+    train.main(common + ["--n-trials", "1"])
+    train.main(common + ["--n-trials", "1"])  # a second process: the default is not tried again
+    study = optuna.load_study(study_name="d", storage=optimize.make_storage(storage))
+    first, second = study.trials
+    zoo = hp.load_hyperparams("ppo", "spread")
+    assert first.user_attrs == {"zoo_default": True} and not second.user_attrs
+    assert first.params["learning_rate"] == zoo["learning_rate"] and first.params["gamma"] == zoo["gamma"]
+    assert first.params["edrd.grad_penalty"] == 10.0 and "n_steps" not in first.params  # -params keys stay fixed
+    with pytest.raises(hp.HyperparameterError, match=r"learning_rate='lin_3e-4'.*outside the search space"):
+        optimize.default_trial_params({**zoo, "learning_rate": "lin_3e-4"}, "ppo", False, fixed=[])
+
+
 def test_an_interrupted_trial_fails_and_stops_the_study(tmp_path, tiny_demos, monkeypatch):
     pytest.importorskip("optuna", reason="HPO needs the `hpo` extra: pip install -e '.[hpo]'")
     from edrd_sb3.zoo import experiment

@@ -154,6 +154,53 @@ def sample_params(trial: Any, algo: str, uses_edrd: bool, fixed: Sequence[str]) 
     return {k: v for k, v in params.items() if v is not None}
 
 
+class _SpaceRecorder:
+    """Stands in for a trial: records each ``suggest_*`` call's key and range, returns a valid value."""
+
+    def __init__(self) -> None:
+        self.space: Dict[str, Any] = {}
+
+    def suggest_categorical(self, key: str, choices: Sequence[Any]) -> Any:
+        self.space[key] = list(choices)
+        return choices[0]
+
+    def suggest_float(self, key: str, low: float, high: float, log: bool = False) -> float:
+        self.space[key] = (low, high)
+        return low
+
+
+def default_trial_params(hyperparams: Dict[str, Any], algo: str, uses_edrd: bool, fixed: Sequence[str]) -> Dict[str, Any]:
+    """
+    The resolved zoo values of the searched keys, as trial params (``--enqueue-default``).
+
+    :raises HyperparameterError: naming the keys whose zoo value is outside the search space (e.g. a
+        ``lin_`` schedule, or a batch size that is not one of the choices); fix them with ``-params``
+    """
+    recorder = _SpaceRecorder()
+    SAMPLERS[algo](recorder)
+    if uses_edrd:
+        sample_edrd(recorder)
+    params, outside = {}, []
+    for key, space in recorder.space.items():
+        if key in fixed:
+            continue
+        block, dot, sub = key.partition(".")
+        value = hyperparams[block][sub] if dot else hyperparams[key]
+        if isinstance(space, list):
+            ok = value in space and not (isinstance(value, bool) != any(isinstance(c, bool) for c in space))
+        else:
+            ok = isinstance(value, (int, float)) and not isinstance(value, bool) and space[0] <= value <= space[1]
+        params[key] = value
+        if not ok:
+            outside.append(f"{key}={value!r} (space: {space})")
+    if outside:
+        raise hp.HyperparameterError(
+            "--enqueue-default: the zoo values of " + ", ".join(outside) + " are outside the search space; "
+            "fix those keys with -params or leave --enqueue-default out."
+        )
+    return params
+
+
 def zoo_entry(env: str, params: Dict[str, Any]) -> str:
     """A ready-to-paste zoo YAML entry (dotted keys become the ``edrd:`` block)."""
     entry: Dict[str, Any] = {}
@@ -218,6 +265,10 @@ def optimize(args: argparse.Namespace, argv: Sequence[str]) -> Dict[str, Any]:
         direction="maximize",
         load_if_exists=True,
     )
+
+    if getattr(args, "enqueue_default", False):
+        defaults = default_trial_params(hyperparams, algo, uses_edrd, fixed)
+        study.enqueue_trial(defaults, user_attrs={"zoo_default": True}, skip_if_exists=True)
 
     def objective(trial: Any) -> float:
         params = sample_params(trial, algo, uses_edrd, fixed)
