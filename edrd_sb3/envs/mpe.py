@@ -27,6 +27,7 @@ class MPEParallelEnv(ParallelEnv):
         self.render_mode = aec_env.render_mode
         self.possible_agents = list(aec_env.possible_agents)
         self.agents: list = []
+        self._action_spaces = {a: aec_env.action_space(a) for a in self.possible_agents}  # looked up every step
 
     @property
     def unwrapped(self) -> AECEnv:
@@ -36,7 +37,7 @@ class MPEParallelEnv(ParallelEnv):
         return self.aec_env.observation_space(agent)
 
     def action_space(self, agent: str):
-        return self.aec_env.action_space(agent)
+        return self._action_spaces[agent]
 
     def reset(self, seed: Optional[int] = None, options: Optional[dict] = None) -> Tuple[Dict[str, Any], Dict[str, Any]]:
         self.aec_env.reset(seed=seed, options=options)
@@ -49,7 +50,7 @@ class MPEParallelEnv(ParallelEnv):
             raise RuntimeError("step() on an MPE episode that has ended (or never started); call reset() first.")
         for agent in self.agents:
             action = actions[agent]
-            space = env.action_space(agent)
+            space = self._action_spaces[agent]
             if env.continuous_actions:
                 action = np.clip(action, space.low, space.high)  # as mpe2's ClipOutOfBoundsWrapper
             elif not space.contains(action):

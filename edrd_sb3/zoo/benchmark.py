@@ -445,7 +445,8 @@ def save_grid(bench: str, grid: Grid) -> None:
     new = yaml.safe_load(hp.dump_yaml(grid.to_dict()))  # as it reads back (lists, not tuples)
     old = read_yaml(path)
     if old and {k: v for k, v in old.items() if k != "seeds"} == {k: v for k, v in new.items() if k != "seeds"}:
-        new["seeds"] = list(old.get("seeds") or []) + [s for s in new["seeds"] if s not in (old.get("seeds") or [])]
+        seen = list(old.get("seeds") or [])
+        new["seeds"] = seen + [seed for seed in new["seeds"] if seed not in seen]
     atomic_write_text(path, hp.dump_yaml(new))
 
 

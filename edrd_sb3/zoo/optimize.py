@@ -187,7 +187,7 @@ def default_trial_params(hyperparams: Dict[str, Any], algo: str, uses_edrd: bool
         block, dot, sub = key.partition(".")
         value = hyperparams[block][sub] if dot else hyperparams[key]
         if isinstance(space, list):
-            ok = value in space and not (isinstance(value, bool) != any(isinstance(c, bool) for c in space))
+            ok = any(value == c and isinstance(value, bool) == isinstance(c, bool) for c in space)  # True is not 1
         else:
             ok = isinstance(value, (int, float)) and not isinstance(value, bool) and space[0] <= value <= space[1]
         params[key] = value
@@ -266,7 +266,7 @@ def optimize(args: argparse.Namespace, argv: Sequence[str]) -> Dict[str, Any]:
         load_if_exists=True,
     )
 
-    if getattr(args, "enqueue_default", False):
+    if args.enqueue_default:
         defaults = default_trial_params(hyperparams, algo, uses_edrd, fixed)
         study.enqueue_trial(defaults, user_attrs={"zoo_default": True}, skip_if_exists=True)
 
@@ -300,8 +300,9 @@ def optimize(args: argparse.Namespace, argv: Sequence[str]) -> Dict[str, Any]:
     result: Dict[str, Any] = {"study_name": study_name, "n_trials": len(study.trials), "trials_csv": csv_path,
                               "interrupted": interrupted}
     if interrupted:
-        print(f"\nInterrupted ({interrupted}): trial {stopped_trial} is marked FAIL (the samplers skip it). "
-              f"The same command continues the study{'' if args.storage else ' once given --storage'}.")
+        print(f"\nInterrupted ({interrupted}): trial {stopped_trial} is marked FAIL (the samplers skip it). " + (
+            "The same command continues the study." if args.storage else
+            "The study was kept in memory only; give --storage to make the next one continuable."))
     if not complete:
         print(f"No trial of {study_name} has completed yet; all trials: {csv_path}")
         return result
