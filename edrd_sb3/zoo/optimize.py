@@ -9,13 +9,15 @@ The objective is the last periodic evaluation's mean true team return.
 Several processes (or machines) with the same ``--storage`` and ``--study-name`` work on one study:
 a journal file (``--storage study.log``, Optuna's ``JournalStorage`` with a ``JournalFileBackend``)
 or an RDB URL (``--storage sqlite:///study.db``, ``postgresql://...``). ``--n-trials`` counts the
-trials of this process. Keys given with ``-params`` are fixed, not sampled.
+trials of this process. Keys given with ``-params`` are fixed, not sampled. With an RDB URL a trial whose
+process died without a word is marked FAIL after :data:`HEARTBEAT_GRACE_PERIOD` seconds.
 """
 
 import argparse
 import copy
 import csv
 import os
+import warnings
 from typing import Any, Callable, Dict, List, Optional, Sequence
 
 from edrd_sb3.sb3.reward_wrapper import uses_discriminator
@@ -103,11 +105,22 @@ SAMPLERS: Dict[str, Callable[[Any], Dict[str, Any]]] = {
 }
 
 
+# An RDB storage's running trials send a heartbeat; a trial silent for the grace period (its process was
+# killed hard, e.g. SIGKILL or a lost node) is marked FAIL when the next trial of the study starts, so it
+# does not stay RUNNING for ever. Optuna's journal storage has no heartbeat.
+HEARTBEAT_INTERVAL = 60
+HEARTBEAT_GRACE_PERIOD = 300
+
+
 def make_storage(url: Optional[str]) -> Any:
-    """``None`` (in memory), an RDB URL (contains ``://``) as is, else a journal file path."""
-    if url is None or "://" in url:
-        return url
+    """``None`` (in memory), an RDB URL (contains ``://``) with a heartbeat, else a journal file path."""
+    if url is None:
+        return None
     storages = require("optuna.storages", "hpo")
+    if "://" in url:
+        with warnings.catch_warnings():  # "heartbeat_interval is an experimental feature" on every start
+            warnings.simplefilter("ignore", require("optuna.exceptions", "hpo").ExperimentalWarning)
+            return storages.RDBStorage(url, heartbeat_interval=HEARTBEAT_INTERVAL, grace_period=HEARTBEAT_GRACE_PERIOD)
     from optuna.storages.journal import JournalFileBackend
 
     os.makedirs(os.path.dirname(os.path.abspath(url)), exist_ok=True)
