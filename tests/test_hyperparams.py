@@ -99,7 +99,8 @@ def test_literals_schedules_and_activation_names():
     assert kwargs["learning_rate"](1.0) == pytest.approx(1e-3) and kwargs["learning_rate"](0.0) == pytest.approx(0.0)
     assert kwargs["n_steps"] == 64
     assert kwargs["policy_kwargs"] == {"net_arch": [32], "activation_fn": th.nn.ReLU, "ortho_init": True}
-    assert params["edrd"]["bonus_coef"] == 0.5 and params["edrd"]["n_updates"] == 5  # the rest of the block kept
+    zoo_edrd = hp.load_hyperparams("ppo", "spread")["edrd"]
+    assert params["edrd"] == {**zoo_edrd, "bonus_coef": 0.5} and zoo_edrd["n_updates"] == 20  # the rest of the block kept
     assert hp.normalize_kwargs(params) == {"norm_obs": True, "norm_reward": False, "gamma": params["gamma"]}
 
 

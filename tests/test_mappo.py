@@ -150,9 +150,12 @@ def test_mappo_zoo_files_and_policy_names():
         for algo in ("mappo", "rmappo"):
             params, ippo = hp.load_hyperparams(algo, env), hp.load_hyperparams("ppo", env)
             assert params["central_state"] is True and hp.policy(algo, params).__name__ == params["policy"]
-            assert (params["n_steps"], params["n_demos"], params["n_timesteps"] if algo == "mappo" else 0) == (
-                ippo["n_steps"], ippo["n_demos"], ippo["n_timesteps"] if algo == "mappo" else 0
+            # the same demonstrations and budget; formation's rollout is the paper's 1.5 x map size for every
+            # learner (spread's PPO entry has Optuna's n_steps)
+            assert (params["n_demos"], params["n_timesteps"] if algo == "mappo" else 0) == (
+                ippo["n_demos"], ippo["n_timesteps"] if algo == "mappo" else 0
             )
+            assert env == "spread" or params["n_steps"] == ippo["n_steps"]
     rmappo = hp.load_hyperparams("rmappo", "spread")
     assert rmappo["clip_range_vf"] == 0.2 and rmappo["policy_kwargs"]["net_arch"] == [64, 64]
     assert rmappo["policy_kwargs"]["lstm_hidden_size"] == 64 and rmappo["policy_kwargs"]["n_lstm_layers"] == 1

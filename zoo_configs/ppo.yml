@@ -23,8 +23,19 @@ default:
   # With --reward team, pass --bc-epochs 500 (measured: docs/results.md#spread-5m-with-bc-500).
 
 spread:
-  # measured: docs/results.md#spread
+  # Optuna's best of 20 trials of 1M steps (benchmarks/results/optuna_spread_edrd), which beat the previous
+  # entry (the `default` values) at the full budget on 3 seeds: docs/results.md#spread-the-optuna-entry-at-the-full-budget
   n_timesteps: 5000000
+  n_steps: 256
+  batch_size: 3072
+  n_epochs: 3
+  learning_rate: 0.002268520396215285
+  gamma: 0.95
+  gae_lambda: 0.98
+  clip_range: 0.1
+  ent_coef: 6.132914514572491e-08
+  vf_coef: 0.36052356570643107
+  edrd: {label_smoothing: 0.25, learning_rate: 0.0005771114485101607, n_updates: 20}
 
 communication:
   # measured: docs/results.md#communication
