@@ -7,6 +7,7 @@
     python benchmarks/throughput.py --env formation-32-0.15 --n-envs 32 --n-steps 48 --n-demos 64
     python benchmarks/throughput.py --algo rmappo --chunk-length 16 --env formation-32-0.15 --n-envs 32 --n-steps 48 --n-demos 64
     python benchmarks/throughput.py --stock-mpe2 --env spread   # mpe2's own parallel_env vs MPEParallelEnv
+    python benchmarks/throughput.py --stock-padding --env communication   # SuperSuit's padding vs PadSpaces
 
 Both models see the same VecEnv chain (make_vec_env -> EDRDRewardWrapper -> algo); the baseline
 uses ``mode="team"`` (the wrapper passes rewards through, the callback trains nothing). With
@@ -16,7 +17,8 @@ version (make_vec_env(state_info=True) -> EDRDRewardWrapper -> CentralStateVecEn
 sb3-contrib's sequences (whole episodes) and on sequences of K steps (zoo key ``chunk_length``,
 edrd_sb3/sb3/recurrent.py). With ``--stock-mpe2`` the two models are the same algorithm and mode, on
 mpe2's own ``parallel_env`` (PettingZoo's AEC-to-parallel conversion) and on the registered env
-(:class:`edrd_sb3.envs.mpe.MPEParallelEnv`). Chunks of
+(:class:`edrd_sb3.envs.mpe.MPEParallelEnv`); with ``--stock-padding`` a heterogeneous env padded by
+SuperSuit's ``pad_observations_v0`` / ``pad_action_space_v0`` and by :class:`edrd_sb3.envs.padding.PadSpaces`. Chunks of
 ``--chunk`` timesteps alternate between the two models so machine noise hits both alike; the
 ratio of median steps/s is what to read (absolute numbers drift on shared machines).
 
@@ -69,6 +71,20 @@ def stock_mpe2_factory(env: str):
     return functools.partial(module.parallel_env, **get_env_spec(env).default_kwargs)
 
 
+def stock_padding_factory(env: str):
+    """A heterogeneous registered env padded by SuperSuit's AEC-based wrappers instead of :class:`PadSpaces`."""
+    import supersuit as ss
+
+    from edrd_sb3.envs import get_env_spec
+
+    spec = get_env_spec(env)
+
+    def make(**kwargs):
+        return ss.pad_action_space_v0(ss.pad_observations_v0(spec.make(**kwargs)))
+
+    return make
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--algo", choices=["ppo", "recurrent_ppo", "mappo", "rmappo"], default="ppo")
@@ -83,6 +99,7 @@ def main() -> None:
     parser.add_argument("--n-demos", type=int, default=1000, help="expert joint steps for the discriminator")
     parser.add_argument("--chunk-length", type=int, default=0, help="recurrent algos: whole-episode vs K-step sequences")
     parser.add_argument("--stock-mpe2", action="store_true", help="MPE envs: mpe2's own parallel_env vs MPEParallelEnv")
+    parser.add_argument("--stock-padding", action="store_true", help="heterogeneous envs: SuperSuit's padding vs PadSpaces")
     args = parser.parse_args()
     th.set_num_threads(args.threads)
 
@@ -94,6 +111,8 @@ def main() -> None:
                 f"chunks-{args.chunk_length}": (args.env, args.mode, args.algo, args.chunk_length)}
     elif args.stock_mpe2:
         arms = {"stock-mpe2": (stock_mpe2_factory(args.env), args.mode, args.algo, 0), "adapter": (args.env, args.mode, args.algo, 0)}
+    elif args.stock_padding:
+        arms = {"stock-padding": (stock_padding_factory(args.env), args.mode, args.algo, 0), "PadSpaces": (args.env, args.mode, args.algo, 0)}
     elif args.algo in IPPO_OF:  # IPPO vs MAPPO on the same reward
         arms = {IPPO_OF[args.algo]: (args.env, args.mode, IPPO_OF[args.algo], 0), args.algo: (args.env, args.mode, args.algo, 0)}
     else:

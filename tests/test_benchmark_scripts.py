@@ -21,6 +21,7 @@ def run_script(name, *args, cwd=ROOT):
 
 @pytest.mark.parametrize("args, arms", [
     (["--stock-mpe2"], "adapter/stock-mpe2"),
+    (["--stock-padding", "--env", "communication", "--n-demos", "50"], "PadSpaces/stock-padding"),
     (["--algo", "rmappo", "--chunk-length", "4", "--env", "formation-32-0.15", "--n-demos", "16"], "chunks-4/episodes"),
 ])
 def test_throughput_prints_the_ratio_of_its_two_arms(args, arms):

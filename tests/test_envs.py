@@ -64,6 +64,39 @@ def test_heterogeneous_env_is_padded_to_common_spaces():
     assert env.action_space("speaker_0") == env.action_space("listener_0")
 
 
+@pytest.mark.parametrize("continuous", [False, True])
+def test_padding_gives_supersuits_padded_env_bit_for_bit(continuous):
+    """PadSpaces pads in the ParallelEnv API; spaces and every number must be those of SuperSuit's padding."""
+    import numpy as np
+    import supersuit as ss
+
+    from edrd_sb3.envs import mpe
+    from edrd_sb3.envs.padding import PadSpaces
+
+    kwargs = {**get_env_spec("communication").default_kwargs, "max_cycles": 6, "continuous_actions": continuous}
+    stock = ss.pad_action_space_v0(ss.pad_observations_v0(mpe.make_communication(**kwargs)))
+    fast = make_parallel_env(mpe.make_communication, kwargs)
+    assert isinstance(fast, PadSpaces)
+    for agent in stock.possible_agents:
+        assert fast.observation_space(agent) == stock.observation_space(agent)
+        assert fast.action_space(agent) == stock.action_space(agent)
+    space = fast.action_space("speaker_0")
+    rng = np.random.default_rng(0)
+    for episode in range(2):
+        outputs = [env.reset(seed=episode) for env in (stock, fast)]
+        while True:
+            (stock_obs, *stock_rest), (fast_obs, *fast_rest) = outputs
+            assert set(stock_obs) == set(fast_obs)  # SuperSuit's AEC round trip reorders the keys; the VecEnv does not read them in order
+            assert all(np.array_equal(stock_obs[a], fast_obs[a]) and stock_obs[a].dtype == fast_obs[a].dtype for a in stock_obs)
+            assert [dict(part) for part in stock_rest] == [dict(part) for part in fast_rest]  # rewards, ends, infos
+            if not fast.agents:
+                break
+            # discrete: actions up to the padded n (the speaker's extra ones mean 0); Box: entries beyond an agent's dropped
+            actions = {a: rng.uniform(space.low, space.high).astype(space.dtype) if continuous else int(rng.integers(space.n))
+                       for a in stock.agents}
+            outputs = [env.step(actions) for env in (stock, fast)]
+
+
 def test_unknown_name_lists_known_envs():
     with pytest.raises(KeyError) as info:
         get_env_spec("comunication")

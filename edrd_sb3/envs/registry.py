@@ -219,7 +219,7 @@ def evaluation_env_kwargs(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = N
 def make_parallel_env(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = None) -> ParallelEnv:
     """
     Build a PettingZoo ``ParallelEnv`` from a registry name, a factory or an env instance,
-    padded (SuperSuit ``pad_observations_v0`` / ``pad_action_space_v0``) when agents' spaces differ,
+    padded (:class:`~edrd_sb3.envs.padding.PadSpaces`, SuperSuit's padding in the ParallelEnv API) when agents' spaces differ,
     so that every agent can be served by one shared policy.
     """
     env_kwargs = dict(env_kwargs or {})
@@ -242,15 +242,21 @@ def make_parallel_env(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = None)
 
 
 def pad_if_heterogeneous(par_env: ParallelEnv) -> ParallelEnv:
-    """Pad observations and actions to common spaces when the agents' spaces differ."""
+    """Pad observations and actions to common spaces when the agents' spaces differ (:class:`PadSpaces`)."""
     import supersuit as ss
 
+    from edrd_sb3.envs.padding import PadSpaces, paddable
+
     agents = par_env.possible_agents
-    if any(par_env.observation_space(a) != par_env.observation_space(agents[0]) for a in agents):
-        par_env = ss.pad_observations_v0(par_env)
-    if any(par_env.action_space(a) != par_env.action_space(agents[0]) for a in agents):
-        par_env = ss.pad_action_space_v0(par_env)
-    return par_env
+    obs_spaces = [par_env.observation_space(a) for a in agents]
+    act_spaces = [par_env.action_space(a) for a in agents]
+    pad_obs = any(space != obs_spaces[0] for space in obs_spaces)
+    pad_act = any(space != act_spaces[0] for space in act_spaces)
+    if (pad_obs and not paddable(obs_spaces)) or (pad_act and not paddable(act_spaces)):
+        # spaces PadSpaces cannot pad: SuperSuit's wrappers say what they need
+        par_env = ss.pad_observations_v0(par_env) if pad_obs else par_env
+        return ss.pad_action_space_v0(par_env) if pad_act else par_env
+    return PadSpaces(par_env, observations=pad_obs, actions=pad_act) if pad_obs or pad_act else par_env
 
 
 def env_spec_or_none(env: EnvLike) -> Optional[EnvSpec]:
