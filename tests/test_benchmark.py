@@ -309,14 +309,17 @@ def test_tsne_writes_a_png(local_bench, tmp_path):
     assert report.energy_distance(np.zeros((5, 2)), np.zeros((4, 2))) == pytest.approx(0.0)
 
 
-def test_grid_yml_of_a_folder_run_in_several_sittings_lists_every_seed(tmp_path):
-    base = {"envs": ["spread"], "rewards": ["edrd", "team"]}
+def test_grid_yml_of_a_folder_run_in_several_sittings_lists_every_seed_and_reward(tmp_path):
+    base = {"envs": ["spread"], "rewards": ["edrd", "team"], "train_args": ["-n", "1000"]}
     bm.save_grid(str(tmp_path), bm.grid_from_dict({**base, "seeds": [1, 2]}))
     bm.save_grid(str(tmp_path), bm.grid_from_dict({**base, "seeds": [2, 0]}))
     saved = bm.load_grid(str(tmp_path / "grid.yml"))
     assert saved.seeds == [1, 2, 0] and len(saved.cells()) == 6
-    bm.save_grid(str(tmp_path), bm.grid_from_dict({**base, "rewards": ["uniform"], "seeds": [5]}))  # another grid
-    assert bm.load_grid(str(tmp_path / "grid.yml")).seeds == [5]
+    bm.save_grid(str(tmp_path), bm.grid_from_dict({**base, "rewards": ["uniform"], "seeds": [5]}))  # --reward uniform --seeds 5
+    saved = bm.load_grid(str(tmp_path / "grid.yml"))
+    assert saved.rewards == ["edrd", "team", "uniform"] and saved.seeds == [1, 2, 0, 5]
+    bm.save_grid(str(tmp_path), bm.grid_from_dict({**base, "train_args": ["-n", "50"], "seeds": [7]}))  # another grid
+    assert bm.load_grid(str(tmp_path / "grid.yml")).seeds == [7]
 
 
 def test_a_cell_waiting_for_a_job_slot_is_queued_not_running(tmp_path, monkeypatch):

@@ -435,18 +435,24 @@ def record_result(bench: str, cell: Cell, result: Mapping[str, Any]) -> None:
     )
 
 
+# Axes a grid run in several sittings splits on the command line (``--seeds 3 4``, ``--reward team``).
+MERGED_AXES = ("envs", "algos", "rewards", "seeds")
+
+
 def save_grid(bench: str, grid: Grid) -> None:
     """
     Keep the grid beside its cells (``grid.yml``; cells of earlier grids in the folder stay). A grid that
-    differs from the saved one only in its seeds (``--seeds 3 4`` after ``--seeds 0 1 2``) adds them, so
-    ``grid.yml`` (and an archive of the folder) still describes every cell; any other grid replaces it.
+    differs from the saved one only in its envs, algos, rewards or seeds (``--seeds 3 4`` after
+    ``--seeds 0 1 2``, ``--reward team`` after ``--reward edrd``) adds them, so ``grid.yml`` (and an archive
+    of the folder) still describes every cell; any other grid replaces it.
     """
     path = os.path.join(bench, GRID_FILE)
     new = yaml.safe_load(hp.dump_yaml(grid.to_dict()))  # as it reads back (lists, not tuples)
     old = read_yaml(path)
-    if old and {k: v for k, v in old.items() if k != "seeds"} == {k: v for k, v in new.items() if k != "seeds"}:
-        seen = list(old.get("seeds") or [])
-        new["seeds"] = seen + [seed for seed in new["seeds"] if seed not in seen]
+    if old and {k: v for k, v in old.items() if k not in MERGED_AXES} == {k: v for k, v in new.items() if k not in MERGED_AXES}:
+        for axis in MERGED_AXES:
+            seen = list(old.get(axis) or [])
+            new[axis] = seen + [value for value in new.get(axis) or [] if value not in seen]
     atomic_write_text(path, hp.dump_yaml(new))
 
 
