@@ -3,9 +3,12 @@ algos:
 envs:
 - spread
 rewards:
+- edrd
 - team
 seeds:
 - 0
+- 1
+- 2
 train_args:
 - --verbose
 - '0'
