@@ -385,8 +385,12 @@ def start_runner_until_training(command, train_log, timeout=180):
     """Start ``benchmark run`` in its own session; return once its first cell's train has made its run folder."""
     import time
 
+    import signal
+
+    # as from a terminal: a shell's background job (`.ci/run &`) would hand it SIGINT ignored, and then
+    # Python raises no KeyboardInterrupt (nor can Ray cancel its tasks)
     runner = subprocess.Popen(command, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              start_new_session=True)
+                              start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + timeout
     while not (train_log.is_file() and "Run folder" in train_log.read_text()):
         assert runner.poll() is None and time.time() < deadline, runner.communicate()[0]
