@@ -381,26 +381,42 @@ def test_every_algorithm_has_an_optuna_search_space():
     assert set(ALGORITHMS) <= set(optimize.SAMPLERS)
 
 
-def start_runner_until_training(command, train_log, timeout=180):
-    """Start ``benchmark run`` in its own session; return once its first cell's train has made its run folder."""
+@pytest.fixture
+def start_runner_until_training():
+    """Start ``benchmark run`` in its own session; return once its first cell's train has made its run folder.
+    Whatever a failing test leaves running (the runner and its trains) is killed at teardown."""
+    import signal
     import time
 
-    import signal
+    started = []
 
-    # as from a terminal: a shell's background job (`.ci/run &`) would hand it SIGINT ignored, and then
-    # Python raises no KeyboardInterrupt (nor can Ray cancel its tasks)
-    runner = subprocess.Popen(command, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.time() + timeout
-    while not (train_log.is_file() and "Run folder" in train_log.read_text()):
-        assert runner.poll() is None and time.time() < deadline, runner.communicate()[0]
-        time.sleep(0.2)
-    time.sleep(1.0)
-    return runner
+    def start(command, train_log, timeout=180):
+        # as from a terminal: a shell's background job (`.ci/run &`) would hand it SIGINT ignored, and then
+        # Python raises no KeyboardInterrupt (nor can Ray cancel its tasks)
+        runner = subprocess.Popen(command, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                  start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+        started.append(runner)
+        deadline = time.time() + timeout
+        while not (train_log.is_file() and "Run folder" in train_log.read_text()):
+            assert runner.poll() is None, runner.communicate()[0]
+            assert time.time() < deadline, f"no run folder after {timeout} s"
+            time.sleep(0.2)
+        time.sleep(1.0)
+        return runner
+
+    yield start
+    for runner in started:
+        try:
+            os.killpg(runner.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass  # the group ended with the test, as it should
+        runner.communicate()
 
 
 @pytest.mark.parametrize("how", ["ctrl-c", "sigterm"])
-def test_an_interrupted_grid_starts_no_new_cell_and_marks_the_running_one_interrupted(tmp_path, tiny_demos, how):
+def test_an_interrupted_grid_starts_no_new_cell_and_marks_the_running_one_interrupted(
+    tmp_path, tiny_demos, how, start_runner_until_training
+):
     # "ctrl-c": SIGINT to the whole process group, as a terminal sends it; "sigterm": to the runner only,
     # which forwards the stop request to its train process.
     import signal
@@ -425,7 +441,7 @@ def test_an_interrupted_grid_starts_no_new_cell_and_marks_the_running_one_interr
     assert os.path.isfile(RunPaths(str(bench / "spread-ppo-edrd-s0" / "ppo" / "spread_1"), "spread").interrupted_model)
 
 
-def test_an_interrupted_ray_grid_cancels_its_tasks_and_their_trains_save(tmp_path, tiny_demos):
+def test_an_interrupted_ray_grid_cancels_its_tasks_and_their_trains_save(tmp_path, tiny_demos, start_runner_until_training):
     # SIGTERM to the runner: the running Ray task is cancelled, its train saves a snapshot in the shared
     # storage and stops; the queued task never starts; both cells are interrupted, the same command continues.
     pytest.importorskip("ray", reason="the Ray executor needs the `cluster` extra: pip install -e '.[cluster]'")

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from pettingzoo.test import parallel_api_test
 
-from edrd_sb3.envs import get_env_spec
+from edrd_sb3.envs import formation, get_env_spec
 from edrd_sb3.envs.formation import (
     PAPER_DEMO_COUNTS,
     PAPER_MAP_SIZES,
@@ -201,12 +201,37 @@ def test_map_index_option_and_pickle():
     assert env.map_index == 7 and (env.obstacles == env.pool_map(7)).all()
     step(env, DOWN, DOWN, DOWN)
     clone = pickle.loads(pickle.dumps(env))
-    assert len(env._cache) > 0 and len(clone._cache) == 0  # the maps are not shipped, only regenerated
     for e in (env, clone):
         e.reset(seed=4)
     assert env.map_index == clone.map_index
     out_env, out_clone = step(env, LEFT, LEFT, LEFT), step(clone, LEFT, LEFT, LEFT)
     np.testing.assert_array_equal(out_env[0]["agent_1"], out_clone[0]["agent_1"])
+
+
+def test_env_copies_share_each_pool_map_once(monkeypatch):
+    """A vec env's copies (and pickled clones) build a pool map once per process, read-only, keyed by
+    everything the map depends on; the cache stays inside its byte budget."""
+    monkeypatch.setattr(formation, "_MAP_CACHE", type(formation._MAP_CACHE)())
+    env = FormationEnv(map_size=32)
+    clone = pickle.loads(pickle.dumps(env))
+    assert clone.pool_map(5) is env.pool_map(5)
+    env.reset(seed=0)
+    assert not env.goal_distances.flags.writeable
+    with pytest.raises(ValueError, match="read-only"):
+        env.obstacles[0, 0] = True
+    others = [FormationEnv(map_size=32, map_pool="eval"), FormationEnv(map_size=32, seed=1), FormationEnv(map_size=32, view_size=5)]
+    for other in others:
+        assert other.pool_map(5) is not env.pool_map(5)
+    assert not (others[0].pool_map(5) == env.pool_map(5)).all()
+    custom = [env.pool_map(1).copy()]
+    user = FormationEnv(maps=custom)
+    assert FormationEnv(maps=[custom[0].copy()]).pool_map(0) is user.pool_map(0)  # custom maps: keyed by content
+    assert custom[0].flags.writeable  # the caller's array is left alone
+    entry_bytes = sum(a.nbytes for a in env._map_entry(0))
+    monkeypatch.setattr(formation, "_CACHE_BYTES", 3 * entry_bytes)
+    for k in range(10):
+        env.pool_map(k)
+    assert len(formation._MAP_CACHE) == 3 and env._map_entry(9) is env._map_entry(9)  # the most recent maps stay
 
 
 @pytest.mark.parametrize(

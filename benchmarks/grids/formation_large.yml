@@ -1,6 +1,7 @@
 # Paper Table 3, the 256 and 512 rows: meant for a Ray cluster (each cell is one long run; the zoo
 # budgets are 20M/40M steps). Early-training rates (docs/results.md#formation-256-and-512-what-a-cell-costs-2026-12-17-early-training-only):
-# 580 steps/s at 256, 59 at 512 on a loaded 2-core machine, i.e. up to ~10 / ~190 CPU-hours per cell, ~3 GB RAM each.
+# with the pool maps shared by all env copies, 442 steps/s at 256 and 397 at 512 on a loaded 2-core machine,
+# i.e. up to ~9 / ~20 CPU-hours per cell, 1.2 / 2.1 GB RAM each.
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_large.yml -o bench/formation_large --ray-address auto --storage-path /shared/bench
 envs: [formation-256-0.05, formation-256-0.15, formation-512-0.05, formation-512-0.15]
 algos: [recurrent_ppo, rmappo]   # as formation_table3.yml: IPPO, MAPPO and EDRD (on MAPPO) with a recurrent layer

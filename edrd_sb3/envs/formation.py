@@ -7,6 +7,7 @@ registered, ``formation-<map_size>-<obstacle_density>`` for map sizes 32..512 an
 0.05/0.15, each with an ECBS expert (:mod:`edrd_sb3.experts.formation_planner`).
 """
 
+import hashlib
 import inspect
 import math
 from collections import OrderedDict
@@ -26,7 +27,28 @@ PAPER_DEMO_COUNTS = {32: 64, 64: 128, 128: 256, 256: 512, 512: 1024}
 REWARD_PRESETS = ("R0", "R1", "R2", "R3")
 MAP_POOLS = ("train", "eval")
 
-_CACHE_BYTES = 64 * 2**20  # per env: generated maps + goal-distance tables kept for re-use
+# Per process, shared by every env copy: a pool map, its goal-distance tables and padded view map depend only
+# on the key below, so the 32 copies of a vec env (and its eval env) build each map once instead of once each.
+# 100 maps of 512x512 take about 210 MB (2.1 MB each).
+_CACHE_BYTES = 512 * 2**20
+_MAP_CACHE: "OrderedDict[tuple, Tuple[np.ndarray, np.ndarray, np.ndarray]]" = OrderedDict()
+
+
+def _cached_map_entry(key: tuple, build) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The entry of ``key`` from the process-wide LRU cache, built by ``build()`` (read-only arrays) when missing."""
+    entry = _MAP_CACHE.get(key)
+    if entry is not None:
+        _MAP_CACHE.move_to_end(key)
+        return entry
+    entry = build()
+    for array in entry:
+        array.setflags(write=False)  # shared between env copies: nobody may write into it
+    _MAP_CACHE[key] = entry
+    total = sum(a.nbytes for e in _MAP_CACHE.values() for a in e)
+    while len(_MAP_CACHE) > 1 and total > _CACHE_BYTES:
+        _, dropped = _MAP_CACHE.popitem(last=False)
+        total -= sum(a.nbytes for a in dropped)
+    return entry
 
 
 def default_formation(n_agents: int) -> List[Cell]:
@@ -253,7 +275,6 @@ class FormationEnv(ParallelEnv):
         self._action_space = spaces.Discrete(len(MOVES))
         self._formation_centred = self.formation - self.formation.mean(axis=0)
         self._rng: Optional[np.random.Generator] = None
-        self._cache: "OrderedDict[int, Tuple[np.ndarray, np.ndarray, np.ndarray]]" = OrderedDict()
         padded_width = self._width + 2 * (self.view_size // 2)
         self._window = (np.arange(self.view_size)[:, None] * padded_width + np.arange(self.view_size)[None, :]).ravel()
         self._padded_width = padded_width
@@ -264,7 +285,13 @@ class FormationEnv(ParallelEnv):
         self._pos: List[Tuple[int, int]] = [tuple(c) for c in self._starts.tolist()]
         self.map_index = -1
         self.last_collision: Optional[str] = None
-        if maps is not None:
+        # What a pool map depends on besides its index (custom maps: their content).
+        ends = (tuple(map(tuple, self._starts.tolist())), tuple(map(tuple, self._goals.tolist())), self.view_size)
+        if maps is None:
+            self._map_keys = None
+            self._key_prefix = ("generated", *self._pool_entropy()) + ends
+        else:
+            self._map_keys = [("custom", m.shape, hashlib.sha1(np.packbits(m).tobytes()).hexdigest()) + ends for m in maps]
             for k in range(len(maps)):
                 self._map_entry(k)  # checks the custom maps up front
 
@@ -276,19 +303,23 @@ class FormationEnv(ParallelEnv):
         return self._action_space
 
     # ------------------------------------------------------------------ maps
+    def _pool_entropy(self) -> List[int]:
+        """What the generated maps of this pool are drawn from (each map adds its index)."""
+        return [self.map_seed, MAP_POOLS.index(self.map_pool), self.map_size, int(round(self.obstacle_density * 1000))]
+
     def _map_seed(self, index: int) -> np.random.SeedSequence:
-        pool = MAP_POOLS.index(self.map_pool)
-        return np.random.SeedSequence([self.map_seed, pool, self.map_size, int(round(self.obstacle_density * 1000)), index])
+        return np.random.SeedSequence(self._pool_entropy() + [index])
 
     def _map_entry(self, index: int) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Obstacles, per-agent goal-distance tables and the flat view-padded obstacle map of pool map
-        ``index`` (cached, least recently used dropped first)."""
-        if index in self._cache:
-            self._cache.move_to_end(index)
-            return self._cache[index]
+        ``index`` (from the process-wide cache)."""
+        key = self._key_prefix + (index,) if self._map_keys is None else self._map_keys[index]
+        return _cached_map_entry(key, lambda: self._build_map_entry(index))
+
+    def _build_map_entry(self, index: int) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
         starts, goals = self._starts.tolist(), self._goals.tolist()
         if self._custom_maps is not None:
-            obstacles = self._custom_maps[index]
+            obstacles = self._custom_maps[index].copy()
         else:
             rng = np.random.default_rng(self._map_seed(index))
             obstacles = generate_map(self.map_size, self.obstacle_density, starts, goals, rng)
@@ -303,12 +334,7 @@ class FormationEnv(ParallelEnv):
             if dist[i][tuple(s)] < 0:
                 raise ValueError(f"Map {index} is unsolvable: agent {i} cannot reach {goals[i]} from {s}.")
         padded = np.pad(obstacles.astype(np.uint8), self.view_size // 2, constant_values=1).ravel()
-        entry = (obstacles, dist, padded)
-        self._cache[index] = entry
-        entry_bytes = obstacles.nbytes + dist.nbytes + padded.nbytes
-        while len(self._cache) > 1 and len(self._cache) * entry_bytes > _CACHE_BYTES:
-            self._cache.popitem(last=False)
-        return entry
+        return obstacles, dist, padded
 
     def pool_map(self, index: int) -> np.ndarray:
         """The obstacle grid (``True`` = obstacle) of map ``index`` of this env's pool."""
@@ -500,11 +526,6 @@ class FormationEnv(ParallelEnv):
 
     def close(self) -> None:
         pass
-
-    def __getstate__(self) -> Dict[str, Any]:
-        state = self.__dict__.copy()
-        state["_cache"] = OrderedDict()  # maps are regenerated on demand, no need to ship them
-        return state
 
 
 def formation_metrics(env: ParallelEnv) -> Dict[str, float]:
