@@ -1,7 +1,9 @@
 # MAPPO: PPO with a centralised critic (CentralCriticPolicy, edrd_sb3/sb3/central_critic.py). Each slot
 # observes [own obs | team's global state | one-hot agent index] (central_state: true, the env's state()
 # where it has one, else the team's observations); the actor reads only its own observation, the
-# critic the state and the index. Otherwise ppo.yml's values, so MAPPO vs IPPO changes only the critic;
+# critic the state and the index. Otherwise ppo.yml's values, so MAPPO vs IPPO changes only the critic
+# (except on spread: ppo.yml's spread entry is the Optuna-tuned one since 2026-12-17, tuned for IPPO +
+# EDRD; this file keeps the settings MAPPO was measured with, docs/results.md#spread-mappo-centralised-critic-5m-zoo-defaults);
 # an `edrd:` block works as in ppo.yml (the discriminator, demos, BC, experts and evaluation see the
 # agent's own observation only: the same demos.npz serves both).
 # Where SB3 differs from the paper's MAPPO: value loss is MSE (paper: Huber, delta 10), and rewards are
