@@ -2,12 +2,13 @@
 # mean true team return -35.71; the zoo default, enqueued as trial 11, was pruned at -46.40) beat the zoo default
 # at the full budget? 5M steps, 3 seeds; compare with the default's seeds in benchmarks/results/spread_main.
 # It did (docs/results.md#spread-the-optuna-entry-at-the-full-budget) and is now spread's zoo entry, so the
-# variant's -params equal today's defaults; the team cells ask whether the team reward gains as much from them:
+# variant's -params equal today's defaults; the team and uniform cells ask whether the team reward gains as much
+# from them:
 #   python -m edrd_sb3.benchmark run benchmarks/grids/spread_optuna_best.yml -o bench/spread_optuna_best --jobs 2
 #   python -m edrd_sb3.benchmark report bench/spread_optuna_best benchmarks/results/spread_main
 envs: [spread]
 algos: [ppo]
-rewards: [edrd, team]
+rewards: [edrd, uniform, team]
 seeds: [0, 1, 2]
 train_args: [--verbose, "0", --save-freq, "500000"]
 variants:
