@@ -125,6 +125,11 @@ def test_report_statistics_on_a_fixture(tmp_path):
     assert stats["team"]["poi"] == pytest.approx(1.0) and "poi" not in stats["edrd"]
     assert "| team | 3 (0,1,2) | -41.00" in result["markdown"] and "| 1.00 [1.00, 1.00] |" in result["markdown"]
     assert "| edrd + n10 | 3 (0,1,2) | -31.00" in result["markdown"]
+    # how fast: the mean of each run's periodic evaluations (curve at 500 steps, final return at 1000)
+    team_row = next(line for line in result["markdown"].splitlines() if line.startswith("| team |"))
+    assert team_row.endswith("| -43.00 ± 0.41 | 10 s |")
+    speed = report.curve_means(report._groups(result["runs"])[("spread", "ppo")])
+    np.testing.assert_allclose(speed["edrd"], [-30.0, -30.5, -31.0])
     assert os.path.isfile(os.path.join(bench, "demo_count_spread_ppo.png"))
     out = benchmark.main(["report", bench, "-o", str(tmp_path / "m"), "--reps", "200", "--curve-metric", "collisions"])
     assert os.path.join(str(tmp_path / "m"), "curves_spread_ppo_collisions.png") in out["files"]["plots"]

@@ -4,7 +4,9 @@ Rows come from every ``summary.yml`` of a finished run (``interrupted: null``) u
 the variant and its declared ``n_demos`` from the cell's ``cell.yml`` when there is one. Statistics are
 over seeds, on the final evaluation's mean true team return of each run: the mean and the interquartile
 mean (IQM) with 95% stratified-bootstrap confidence intervals, and the probability of improvement
-P(EDRD > X) (Mann-Whitney), all from ``rliable.library`` / ``rliable.metrics``.
+P(EDRD > X) (Mann-Whitney), all from ``rliable.library`` / ``rliable.metrics``. Beside them, how fast a
+method learns: the mean of each run's periodic evaluations over the evaluation times all runs of the table
+share (the area under its learning curve divided by the budget), mean ± std over seeds.
 """
 
 import csv
@@ -173,6 +175,25 @@ def method_statistics(
     return stats
 
 
+def curve_means(methods: Mapping[str, Sequence[Run]], key: str = "results") -> Dict[str, np.ndarray]:
+    """
+    Method -> each run's mean of ``key`` over the periodic evaluations at the times every run of ``methods``
+    has (the learning curve's area divided by its length; higher = learnt sooner); ``{}`` when a run has no
+    curve (the table then leaves the column out).
+    """
+    runs = [r for rs in methods.values() for r in rs]
+    if any(not r.curve or key not in r.curve or not len(r.curve.get("timesteps", [])) for r in runs):
+        return {}
+    timesteps, matrix = _curve_matrix(runs, key)  # one row per run, in the order of ``runs``
+    if not len(timesteps):
+        return {}
+    means, start = {}, 0
+    for method, rs in methods.items():
+        means[method] = matrix[start : start + len(rs)].mean(axis=1)
+        start += len(rs)
+    return means
+
+
 def _ci(point: float, ci: np.ndarray) -> str:
     return f"{point:.2f} [{ci[0]:.2f}, {ci[1]:.2f}]"
 
@@ -198,14 +219,17 @@ def markdown_tables(
         steps = sorted({int(r.row["timesteps"]) for rs in methods.values() for r in rs})
         lines += [f"### {env} ({algo}, {'/'.join(str(s) for s in steps)} timesteps)", ""]
         versus = f"P({reference} > X) [95% CI]" if reference else "P(EDRD > X)"
-        lines += [f"| method | seeds | mean [95% CI] | IQM [95% CI] | {versus} | wall per run |", "|---|---|---|---|---|---|"]
+        speed = curve_means(methods)
+        lines += [f"| method | seeds | mean [95% CI] | IQM [95% CI] | {versus} |{' learning-curve mean |' if speed else ''} wall per run |",
+                  "|---|---|---|---|---|" + ("---|" if speed else "") + "---|"]
         for method, rs in methods.items():
             s = stats[method]
             poi = _ci(s["poi"], s["poi_ci"]) if "poi" in s else "–"
             wall = np.mean([float(r.row["wall_time_s"] or np.nan) for r in rs])
             seeds = ",".join(str(r.row["seed"]) for r in rs)
+            curve = f" {speed[method].mean():.2f} ± {speed[method].std():.2f} |" if speed else ""
             lines.append(f"| {method} | {s['n']} ({seeds}) | {_ci(s['mean'], s['mean_ci'])} | "
-                         f"{_ci(s['iqm'], s['iqm_ci'])} | {poi} | {wall:.0f} s |")
+                         f"{_ci(s['iqm'], s['iqm_ci'])} | {poi} |{curve} {wall:.0f} s |")
         lines.append("")
         lines += metric_table(methods, (reference_values or {}).get("values", {}).get(env), (reference_values or {}).get("source"))
     return "\n".join(lines)
