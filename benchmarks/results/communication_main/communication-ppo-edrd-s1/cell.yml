@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -8.892756058359057
+n_demos: null
+reward: edrd
+run_folder: /work/bench/communication_main/communication-ppo-edrd-s1/ppo/communication_1
+seed: 1
+status: done
+updated: '2026-12-17T11:58:30Z'
+variant: default
+variant_args: []
+wall_time_s: 1914.9

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -8.713526482531911
+n_demos: null
+reward: edrd
+run_folder: /work/bench/communication_main/communication-ppo-edrd-s2/ppo/communication_1
+seed: 2
+status: done
+updated: '2026-12-17T12:48:10Z'
+variant: default
+variant_args: []
+wall_time_s: 1688.5

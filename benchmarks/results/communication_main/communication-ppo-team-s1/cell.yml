@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -13.860910254639107
+n_demos: null
+reward: team
+run_folder: /work/bench/communication_main/communication-ppo-team-s1/ppo/communication_1
+seed: 1
+status: done
+updated: '2026-12-17T12:19:50Z'
+variant: default
+variant_args: []
+wall_time_s: 1372.7

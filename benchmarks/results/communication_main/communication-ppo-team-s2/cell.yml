@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -9.053924164774886
+n_demos: null
+reward: team
+run_folder: /work/bench/communication_main/communication-ppo-team-s2/ppo/communication_1
+seed: 2
+status: done
+updated: '2026-12-17T12:45:30Z'
+variant: default
+variant_args: []
+wall_time_s: 1442.0

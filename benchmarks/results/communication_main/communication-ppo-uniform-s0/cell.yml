@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -8.903027255308231
+n_demos: null
+reward: uniform
+run_folder: /work/bench/communication_main/communication-ppo-uniform-s0/ppo/communication_1
+seed: 0
+status: done
+updated: '2026-12-17T12:21:17Z'
+variant: default
+variant_args: []
+wall_time_s: 1356.0

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -11.936269867059973
+n_demos: null
+reward: uniform
+run_folder: /work/bench/communication_main/communication-ppo-uniform-s1/ppo/communication_1
+seed: 1
+status: done
+updated: '2026-12-17T13:08:11Z'
+variant: default
+variant_args: []
+wall_time_s: 1350.3

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -9.01723222409973
+n_demos: null
+reward: uniform
+run_folder: /work/bench/communication_main/communication-ppo-uniform-s2/ppo/communication_1
+seed: 2
+status: done
+updated: '2026-12-17T13:10:39Z'
+variant: default
+variant_args: []
+wall_time_s: 1339.2
