@@ -4,6 +4,7 @@ envs:
 - spread
 rewards:
 - edrd
+- uniform
 - team
 seeds:
 - 0
