@@ -118,13 +118,17 @@ def test_report_statistics_on_a_fixture(tmp_path):
     result = report.write_report(bench, reps=500)
     assert len(result["runs"]) == 9
     stats = report.method_statistics(
-        {"edrd": np.array([-20.0, -21.0, -22.0]), "team": np.array([-40.0, -41.0, -42.0])}, "edrd", reps=500
+        {"edrd": np.array([-20.0, -21.0, -22.0]), "team": np.array([-40.0, -41.0, -42.0])}, {"team": "edrd"}, reps=500
     )
     assert stats["edrd"]["mean"] == pytest.approx(-21.0) and stats["edrd"]["iqm"] == pytest.approx(-21.0)
     assert -22.0 <= stats["edrd"]["mean_ci"][0] <= -21.0 <= stats["edrd"]["mean_ci"][1] <= -20.0
     assert stats["team"]["poi"] == pytest.approx(1.0) and "poi" not in stats["edrd"]
     assert "| team | 3 (0,1,2) | -41.00" in result["markdown"] and "| 1.00 [1.00, 1.00] |" in result["markdown"]
     assert "| edrd + n10 | 3 (0,1,2) | -31.00" in result["markdown"]
+    # a variant is compared with EDRD of the same variant where there is one, else with plain EDRD
+    assert report.paired_references(["edrd", "team", "edrd + v", "team + v", "team + bc", "uniform + v"]) == {
+        "team": "edrd", "edrd + v": "edrd", "team + v": "edrd + v", "team + bc": "edrd", "uniform + v": "edrd + v"}
+    assert report.paired_references(["team + v", "edrd + v"]) == {"team + v": "edrd + v"}
     # how fast: the mean of each run's periodic evaluations (curve at 500 steps, final return at 1000)
     team_row = next(line for line in result["markdown"].splitlines() if line.startswith("| team |"))
     assert team_row.endswith("| -43.00 ± 0.41 | 10 s |")

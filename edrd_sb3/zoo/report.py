@@ -136,6 +136,23 @@ def reference_method(methods: Sequence[str]) -> Optional[str]:
     return next((m for m in methods if m.split(" + ")[0] == REFERENCE_REWARD), None)
 
 
+def paired_references(methods: Sequence[str]) -> Dict[str, str]:
+    """
+    Method -> the EDRD method it is compared with: EDRD with the same variant where the table has it
+    (``team + optuna16`` vs ``edrd + optuna16``), else :func:`reference_method` (``team + bc500`` vs ``edrd``).
+    The reference itself has no entry.
+    """
+    default = reference_method(methods)
+    pairs = {}
+    for method in methods:
+        variant = method.split(" + ", 1)[1] if " + " in method else ""
+        same = method_label(REFERENCE_REWARD, variant)
+        reference = same if same in methods and same != method else default
+        if reference is not None and reference != method:
+            pairs[method] = reference
+    return pairs
+
+
 def _interval_estimates(scores: Dict[str, Any], func: Any, reps: int, seed: int = 0) -> Tuple[Dict[str, Any], Dict[str, Any]]:
     """``rliable.library.get_interval_estimates`` (stratified bootstrap, 95% percentile CIs), seeded."""
     library = require("rliable.library", "benchmark")
@@ -145,12 +162,13 @@ def _interval_estimates(scores: Dict[str, Any], func: Any, reps: int, seed: int 
 
 
 def method_statistics(
-    scores: Dict[str, np.ndarray], reference: Optional[str], reps: int = 10_000, seed: int = 0
+    scores: Dict[str, np.ndarray], references: Mapping[str, str], reps: int = 10_000, seed: int = 0
 ) -> Dict[str, Dict[str, Any]]:
     """
     Mean and IQM with 95% bootstrap CIs per method, and P(reference > method) with its CI.
 
     :param scores: method -> final returns over seeds, shape [n_seeds]
+    :param references: method -> the method it is compared with (:func:`paired_references`)
     :param reps: bootstrap replications
     """
     metrics = require("rliable.metrics", "benchmark")
@@ -165,13 +183,12 @@ def method_statistics(
             "iqm_ci": intervals[m][:, 1]}
         for m in matrices
     }
-    if reference is not None:
-        pairs = {m: [matrices[reference], matrices[m]] for m in matrices if m != reference}
-        if pairs:
-            poi, poi_ci = _interval_estimates(pairs, metrics.probability_of_improvement, reps, seed)
-            for m in pairs:
-                stats[m]["poi"] = float(np.squeeze(poi[m]))
-                stats[m]["poi_ci"] = np.squeeze(poi_ci[m])
+    pairs = {m: [matrices[r], matrices[m]] for m, r in references.items() if m in matrices and r in matrices}
+    if pairs:
+        poi, poi_ci = _interval_estimates(pairs, metrics.probability_of_improvement, reps, seed)
+        for m in pairs:
+            stats[m]["poi"] = float(np.squeeze(poi[m]))
+            stats[m]["poi_ci"] = np.squeeze(poi_ci[m])
     return stats
 
 
@@ -209,13 +226,14 @@ def markdown_tables(
         f"runs trained at {', '.join(run_commits) or 'unknown commits'}.",
         "Return: the final model's mean true team return over the final evaluation's episodes, one value per seed; "
         "mean and IQM over seeds with 95% stratified-bootstrap CIs, P(EDRD > X) the probability of improvement "
-        "(rliable).",
+        "(rliable), against EDRD with X's own variant where the table has it.",
         "",
     ]
     for (env, algo), methods in _groups(runs).items():
         reference = reference_method(list(methods))
+        references = paired_references(list(methods))
         scores = {m: np.array([r.row["final_mean_team_return"] for r in rs]) for m, rs in methods.items()}
-        stats = method_statistics(scores, reference, reps=reps)
+        stats = method_statistics(scores, references, reps=reps)
         steps = sorted({int(r.row["timesteps"]) for rs in methods.values() for r in rs})
         lines += [f"### {env} ({algo}, {'/'.join(str(s) for s in steps)} timesteps)", ""]
         versus = f"P({reference} > X) [95% CI]" if reference else "P(EDRD > X)"
@@ -225,6 +243,8 @@ def markdown_tables(
         for method, rs in methods.items():
             s = stats[method]
             poi = _ci(s["poi"], s["poi_ci"]) if "poi" in s else "–"
+            if "poi" in s and references[method] != reference:
+                poi += f" vs {references[method]}"
             wall = np.mean([float(r.row["wall_time_s"] or np.nan) for r in rs])
             seeds = ",".join(str(r.row["seed"]) for r in rs)
             curve = f" {speed[method].mean():.2f} ± {speed[method].std():.2f} |" if speed else ""
