@@ -19,6 +19,17 @@ def test_zoo_entries_resolve_for_every_algo_and_env(algo, env):
     assert kwargs["policy_kwargs"]["activation_fn"] is th.nn.Tanh
 
 
+def test_mappo_entries_differ_from_ppo_only_in_the_critic():
+    # docs/results.md compares MAPPO with IPPO cell for cell: a value tuned in ppo.yml must reach mappo.yml too.
+    envs = [env for env in yaml.safe_load(open(hp.zoo_file("ppo"))) if env != "default"]
+    assert "spread" in envs and "formation-32-0.15" in envs
+    for env in envs:
+        ppo, mappo = hp.load_hyperparams("ppo", env), hp.load_hyperparams("mappo", env)
+        differing = {key for key in set(ppo) | set(mappo) if ppo.get(key) != mappo.get(key)}
+        assert differing <= {"policy", "central_state"}, (env, {k: (ppo.get(k), mappo.get(k)) for k in differing})
+        assert mappo["central_state"] is True
+
+
 def test_recurrent_defaults_follow_the_paper_appendix():
     params = hp.load_hyperparams("ppo_lstm", "spread")  # alias
     assert params["policy_kwargs"]["lstm_hidden_size"] == 64

@@ -2,8 +2,9 @@
 # observes [own obs | team's global state | one-hot agent index] (central_state: true, the env's state()
 # where it has one, else the team's observations); the actor reads only its own observation, the
 # critic the state and the index. Otherwise ppo.yml's values, so MAPPO vs IPPO changes only the critic
-# (except on spread: ppo.yml's spread entry is the Optuna-tuned one since 2026-12-17, tuned for IPPO +
-# EDRD; this file keeps the settings MAPPO was measured with, docs/results.md#spread-mappo-centralised-critic-5m-zoo-defaults);
+# (on spread both use the Optuna-tuned settings since 2026-12-17; MAPPO at them:
+# docs/results.md#spread-mappo-at-the-tuned-settings-5m-3-seeds-2026-12-17, at the earlier `default` values:
+# docs/results.md#spread-mappo-centralised-critic-5m-the-earlier-settings-mappoyml-until-2026-12-17);
 # an `edrd:` block works as in ppo.yml (the discriminator, demos, BC, experts and evaluation see the
 # agent's own observation only: the same demos.npz serves both).
 # Where SB3 differs from the paper's MAPPO: value loss is MSE (paper: Huber, delta 10), and rewards are
@@ -30,7 +31,19 @@ default:
   n_demos: 1000
 
 spread:
+  # ppo.yml's spread entry (Optuna's, tuned for IPPO + EDRD): MAPPO-EDRD -17.73, MAPPO-team -17.55 with it vs
+  # -20.93 / -34.50 with the `default` values (3 seeds each; docs/results.md#spread-mappo-at-the-tuned-settings-5m-3-seeds-2026-12-17)
   n_timesteps: 5000000
+  n_steps: 256
+  batch_size: 3072
+  n_epochs: 3
+  learning_rate: 0.002268520396215285
+  gamma: 0.95
+  gae_lambda: 0.98
+  clip_range: 0.1
+  ent_coef: 6.132914514572491e-08
+  vf_coef: 0.36052356570643107
+  edrd: {label_smoothing: 0.25, learning_rate: 0.0005771114485101607, n_updates: 20}
 
 communication:
   n_timesteps: 5000000

@@ -1,7 +1,6 @@
 # Issue MAPPO's table on spread: IPPO and MAPPO, each with the team reward and with EDRD, at the zoo
 # budget, 5 seeds (IPPO + team + BC 500 is in spread_main.yml). Results: docs/results.md#spread
-# The -params pin the PPO settings MAPPO was measured with (ppo.yml's spread entry until 2026-12-17, still
-# mappo.yml's), so the ppo cells differ from the mappo cells only in the critic.
+# The -params pin the PPO settings MAPPO was measured with (ppo.yml's and mappo.yml's spread entry until 2026-12-17), so the ppo cells differ from the mappo cells only in the critic.
 #   python -m edrd_sb3.benchmark run benchmarks/grids/spread_mappo.yml -o bench/spread_mappo --jobs 2
 #   python -m edrd_sb3.benchmark report bench/spread_mappo
 envs: [spread]

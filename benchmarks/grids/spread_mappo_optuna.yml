@@ -1,5 +1,5 @@
 # MAPPO (PPO + centralised critic) at the PPO settings Optuna found for IPPO + EDRD on spread (spread_optuna_best.yml,
-# now ppo.yml's spread entry; mappo.yml keeps the previous values): EDRD vs the team reward, 3 seeds, 5M steps.
+# ppo.yml's and, since this grid, mappo.yml's spread entry): EDRD vs the team reward, 3 seeds, 5M steps.
 # The MAPPO issue's goal: MAPPO-EDRD >= 0.9 of the way from random (-53) to the scripted expert (-14.3), ahead of MAPPO-team.
 #   python -m edrd_sb3.benchmark run benchmarks/grids/spread_mappo_optuna.yml -o bench/spread_mappo_optuna --jobs 2
 #   python -m edrd_sb3.benchmark report bench/spread_mappo_optuna benchmarks/results/spread_optuna_best
