@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -8.52775869096228
+n_demos: null
+reward: edrd
+run_folder: /work/bench/communication_mappo/communication-mappo-edrd-s0/mappo/communication_1
+seed: 0
+status: done
+updated: '2026-12-17T16:01:32Z'
+variant: default
+variant_args: []
+wall_time_s: 2233.1

@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -8.65066867964677
+n_demos: null
+reward: edrd
+run_folder: /work/bench/communication_mappo/communication-mappo-edrd-s1/mappo/communication_1
+seed: 1
+status: done
+updated: '2026-12-17T16:35:53Z'
+variant: default
+variant_args: []
+wall_time_s: 2080.3

@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -8.665386902470265
+n_demos: null
+reward: team
+run_folder: /work/bench/communication_mappo/communication-mappo-team-s1/mappo/communication_1
+seed: 1
+status: done
+updated: '2026-12-17T16:34:53Z'
+variant: default
+variant_args: []
+wall_time_s: 1987.7
