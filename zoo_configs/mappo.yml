@@ -32,7 +32,7 @@ default:
 
 spread:
   # ppo.yml's spread entry (Optuna's, tuned for IPPO + EDRD): MAPPO-EDRD -17.73, MAPPO-team -17.55 with it vs
-  # -20.93 / -34.50 with the `default` values (3 seeds each; docs/results.md#spread-mappo-at-the-tuned-settings-5m-3-seeds-2026-12-17)
+  # -20.93 / -34.50 with the `default` values (3 seeds each; 4 for team at the `default` values; docs/results.md#spread-mappo-at-the-tuned-settings-5m-3-seeds-2026-12-17)
   n_timesteps: 5000000
   n_steps: 256
   batch_size: 3072
