@@ -29,11 +29,15 @@ default:
   policy_kwargs: {net_arch: [64, 64], lstm_hidden_size: 64, n_lstm_layers: 1, activation_fn: tanh, enable_critic_lstm: true}
   n_demos: 1000
 
+# MPE episodes are all 25 steps long: sb3-contrib's episode sequences need no padding here and train twice
+# as fast as whole rollout rows (128-step LSTM loops), same gradients (docs/results.md#recurrent-training-sequences).
 spread:
   n_timesteps: 2000000
+  chunk_length: 0
 
 communication:
   n_timesteps: 2000000
+  chunk_length: 0
 
 # Formation grid world: rollout n_steps = 1.5 x map size (paper Table 7), demo counts from Table 1, and the
 # configuration measured on formation-32-0.15 (docs/results.md#formation-diagnosis-why-success-was-0--2026-12-15):
