@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: communication
+executor: local
+final_mean_team_return: -8.526645841008504
+n_demos: null
+reward: edrd
+run_folder: /work/bench/communication_mappo/communication-mappo-edrd-s2/mappo/communication_1
+seed: 2
+status: done
+updated: '2026-12-17T17:27:28Z'
+variant: default
+variant_args: []
+wall_time_s: 1490.3
