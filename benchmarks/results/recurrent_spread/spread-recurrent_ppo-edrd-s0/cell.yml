@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -29.513375282094813
+n_demos: null
+reward: edrd
+run_folder: /work/bench/recurrent_spread/spread-recurrent_ppo-edrd-s0/recurrent_ppo/spread_1
+seed: 0
+status: done
+updated: '2026-12-17T17:47:20Z'
+variant: default
+variant_args: []
+wall_time_s: 1181.7

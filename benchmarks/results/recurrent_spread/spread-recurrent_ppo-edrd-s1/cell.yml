@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -29.940408529585316
+n_demos: null
+reward: edrd
+run_folder: /work/bench/recurrent_spread/spread-recurrent_ppo-edrd-s1/recurrent_ppo/spread_1
+seed: 1
+status: done
+updated: '2026-12-17T18:25:02Z'
+variant: default
+variant_args: []
+wall_time_s: 1054.3

@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -28.645438843608176
+n_demos: null
+reward: edrd
+run_folder: /work/bench/recurrent_spread/spread-recurrent_ppo-edrd-s2/recurrent_ppo/spread_1
+seed: 2
+status: done
+updated: '2026-12-17T19:15:35Z'
+variant: default
+variant_args: []
+wall_time_s: 1562.0

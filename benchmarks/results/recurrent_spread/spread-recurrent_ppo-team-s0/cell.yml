@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -28.842726949667703
+n_demos: null
+reward: team
+run_folder: /work/bench/recurrent_spread/spread-recurrent_ppo-team-s0/recurrent_ppo/spread_1
+seed: 0
+status: done
+updated: '2026-12-17T17:50:59Z'
+variant: default
+variant_args: []
+wall_time_s: 1134.9

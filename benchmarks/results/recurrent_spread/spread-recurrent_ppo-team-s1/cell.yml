@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -29.429563048330206
+n_demos: null
+reward: team
+run_folder: /work/bench/recurrent_spread/spread-recurrent_ppo-team-s1/recurrent_ppo/spread_1
+seed: 1
+status: done
+updated: '2026-12-17T18:28:27Z'
+variant: default
+variant_args: []
+wall_time_s: 1101.6

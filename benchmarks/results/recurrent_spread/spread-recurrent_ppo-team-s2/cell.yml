@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -31.68066514055737
+n_demos: null
+reward: team
+run_folder: /work/bench/recurrent_spread/spread-recurrent_ppo-team-s2/recurrent_ppo/spread_1
+seed: 2
+status: done
+updated: '2026-12-17T19:20:38Z'
+variant: default
+variant_args: []
+wall_time_s: 1502.6

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -33.97826287229047
+n_demos: null
+reward: edrd
+run_folder: /work/bench/recurrent_spread/spread-rmappo-edrd-s0/rmappo/spread_1
+seed: 0
+status: done
+updated: '2026-12-17T18:07:19Z'
+variant: default
+variant_args: []
+wall_time_s: 1188.8

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -33.51811219515966
+n_demos: null
+reward: edrd
+run_folder: /work/bench/recurrent_spread/spread-rmappo-edrd-s1/rmappo/spread_1
+seed: 1
+status: done
+updated: '2026-12-17T18:49:17Z'
+variant: default
+variant_args: []
+wall_time_s: 1443.1

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -33.85955991638592
+n_demos: null
+reward: team
+run_folder: /work/bench/recurrent_spread/spread-rmappo-team-s0/rmappo/spread_1
+seed: 0
+status: done
+updated: '2026-12-17T18:09:56Z'
+variant: default
+variant_args: []
+wall_time_s: 1128.3

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -34.002761533975104
+n_demos: null
+reward: team
+run_folder: /work/bench/recurrent_spread/spread-rmappo-team-s1/rmappo/spread_1
+seed: 1
+status: done
+updated: '2026-12-17T18:55:16Z'
+variant: default
+variant_args: []
+wall_time_s: 1595.9
