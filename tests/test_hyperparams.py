@@ -151,3 +151,12 @@ def test_formation_zoo_entries_follow_the_paper(env):
     hyperparams = hp.load_hyperparams("ppo", env)
     assert hyperparams["n_steps"] == int(1.5 * size)  # paper Table 7: buffer length 1.5 x map size
     assert hyperparams["n_demos"] == 2 * size  # paper Table 1: 64 demos on 32x32 ... 1024 on 512x512
+
+
+@pytest.mark.parametrize("algo", ["recurrent_ppo", "rmappo"])
+def test_recurrent_entries_keep_sb3_contrib_sequences_where_every_episode_has_the_same_length(algo):
+    # MPE episodes are all 25 steps: whole rollout rows would loop the LSTM 128 steps for the same gradients
+    # (half the speed, docs/results.md#recurrent-training-sequences); formation's short, varied episodes keep them.
+    for env in ("spread", "communication"):
+        assert hp.load_hyperparams(algo, env)["chunk_length"] == 0
+    assert hp.load_hyperparams(algo, "formation-32-0.15")["chunk_length"] == hp.CHUNK_ROLLOUT
