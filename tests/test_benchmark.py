@@ -167,7 +167,7 @@ def test_grid_file_and_errors(tmp_path, capsys, monkeypatch):
     assert len(names) == 20 and "spread-ppo-team-bc500-s4" in names and "spread-ppo-edrd-bc500-s0" not in names
     demo_grid = bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", "spread_demo_count.yml"))
     assert [v.n_demos for v in demo_grid.variants] == [10, 100, 1000, 10000] and len(demo_grid.cells()) == 12
-    assert len(bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", "communication_main.yml")).cells()) == 9
+    assert len(bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", "communication_main.yml")).cells()) == 12
     assert bm.parse_variant("bc500=--bc-epochs 500").args == ("--bc-epochs", "500")
     table3 = bm.load_grid(os.path.join(ROOT, "benchmarks", "grids", "formation_table3.yml"))
     methods = {(c.algo, c.reward) for c in table3.cells()}
@@ -365,7 +365,7 @@ def test_report_prints_env_metrics_and_the_grids_published_numbers(tmp_path):
         bm.grid_from_dict({"envs": ["spread"], "reference": {"values": {"spread": {"MAPPO": {"success": "90%"}}}}})
 
 
-@pytest.mark.parametrize("name, cells", [("formation_table3", 54), ("formation_large", 36), ("formation_fig7", 24), ("spread_mappo", 20), ("recurrent_mappo", 24), ("recurrent_spread_tuned", 12)])
+@pytest.mark.parametrize("name, cells", [("formation_table3", 54), ("formation_large", 36), ("formation_fig7", 24), ("spread_mappo", 20), ("recurrent_mappo", 24), ("recurrent_spread_tuned", 12), ("spread_optuna_best", 18), ("spread_mappo_optuna", 10)])
 def test_shipped_grids_load_with_zoo_entries_and_the_papers_numbers(name, cells):
     from edrd_sb3.envs.registry import get_env_spec
     from edrd_sb3.zoo import hyperparams as hp

@@ -1,12 +1,12 @@
 # MAPPO (PPO + centralised critic) at the PPO settings Optuna found for IPPO + EDRD on spread (spread_optuna_best.yml,
-# ppo.yml's and, since this grid, mappo.yml's spread entry): EDRD vs the team reward, 3 seeds, 5M steps.
+# ppo.yml's and, since this grid, mappo.yml's spread entry): EDRD vs the team reward, 5 seeds (the MAPPO issue asks 5 on spread), 5M steps.
 # The MAPPO issue's goal: MAPPO-EDRD >= 0.9 of the way from random (-53) to the scripted expert (-14.3), ahead of MAPPO-team.
 #   python -m edrd_sb3.benchmark run benchmarks/grids/spread_mappo_optuna.yml -o bench/spread_mappo_optuna --jobs 2
 #   python -m edrd_sb3.benchmark report bench/spread_mappo_optuna benchmarks/results/spread_optuna_best
 envs: [spread]
 algos: [mappo]
 rewards: [edrd, team]
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]
 train_args: [--verbose, "0", --save-freq, "500000"]
 variants:
   - name: optuna16
