@@ -9,6 +9,8 @@ seeds:
 - 0
 - 1
 - 2
+- 3
+- 4
 train_args:
 - --verbose
 - '0'
