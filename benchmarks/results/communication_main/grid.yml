@@ -18,3 +18,9 @@ train_args:
 variants:
 - args: []
   name: default
+- args:
+  - --bc-epochs
+  - '500'
+  name: bc500
+  rewards:
+  - team
