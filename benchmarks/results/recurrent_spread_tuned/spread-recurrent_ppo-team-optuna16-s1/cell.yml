@@ -1,0 +1,27 @@
+algo: recurrent_ppo
+attempts: 1
+env: spread
+executor: local
+final_mean_team_return: -24.989504902487006
+n_demos: null
+reward: team
+run_folder: /work/bench/recurrent_spread_tuned/spread-recurrent_ppo-team-optuna16-s1/recurrent_ppo/spread_1
+seed: 1
+status: done
+updated: '2026-12-18T00:00:57Z'
+variant: optuna16
+variant_args:
+- -params
+- batch_size:3072
+- clip_range:0.1
+- ent_coef:6.132914514572491e-08
+- gae_lambda:0.98
+- gamma:0.95
+- learning_rate:0.002268520396215285
+- n_epochs:3
+- n_steps:256
+- vf_coef:0.36052356570643107
+- edrd.label_smoothing:0.25
+- edrd.learning_rate:0.0005771114485101607
+- edrd.n_updates:20
+wall_time_s: 687.2
