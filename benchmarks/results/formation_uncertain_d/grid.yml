@@ -6,6 +6,7 @@ rewards:
 - edrd
 seeds:
 - 0
+- 1
 train_args:
 - --verbose
 - '0'
