@@ -3,7 +3,8 @@
 # (0 % success) loses to uniform shares (64 % / 3 %, seeds 0 / 1). Four ways to keep D uncertain, each against
 # the archived default run (benchmarks/results/formation_collisions): label smoothing (targets 0.75 / 0.25),
 # a 10x stronger R1 penalty, one discriminator update per rollout instead of 5, and 10 expert episodes of
-# demonstrations instead of Table 1's one (640 steps instead of 64).
+# demonstrations instead of Table 1's one (640 steps instead of 64). gp100 was the first to reach goals (22 %, seed 0),
+# so two more push on it: a 30x penalty, and the 10x penalty stacked with label smoothing.
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_uncertain_d.yml --seeds 0 -o bench/formation_uncertain_d --jobs 2
 #   python -m edrd_sb3.benchmark report bench/formation_uncertain_d benchmarks/results/formation_collisions --curve-metric success
 envs: [formation-32-0.15]
@@ -20,3 +21,7 @@ variants:
     args: [-params, "edrd.n_updates:1"]
   - name: demos640
     args: [-params, "n_demos:640"]
+  - name: gp300
+    args: [-params, "edrd.grad_penalty:300.0"]
+  - name: gp100_smooth25
+    args: [-params, "edrd.grad_penalty:100.0", "edrd.label_smoothing:0.25"]
