@@ -54,6 +54,7 @@ TRAIN_CASES = {
     "negative learning rate": (["--reward", "team", "-params", "learning_rate:-1"], "cannot build ppo"),
     "negative grad penalty": (["--demos", "{good}", "-params", "edrd.grad_penalty:-1"], "grad_penalty must be >= 0"),
     "label smoothing of a half": (["--demos", "{good}", "-params", "edrd.label_smoothing:0.5"], "label_smoothing must be in"),
+    "uniform mix above one": (["--demos", "{good}", "-params", "edrd.uniform_mix:2"], "uniform_mix must be in"),
     "chunk_length without a recurrent policy": (["--reward", "team", "-params", "chunk_length:8"], "has none"),
     "chunk_length not a number": (["--algo", "recurrent_ppo", "--reward", "team", "-params", "chunk_length:whole"], "or 'rollout'"),
     "zero demos": (["-params", "n_demos:0"], "n_demos must be at least 1"),

@@ -11,6 +11,7 @@ from edrd_sb3.core.decomposition import (
     decompose_rewards,
     expert_scores,
     imitation_rewards,
+    mix_with_uniform,
     normalize_weights,
     reward_shares,
     share_entropy,
@@ -99,6 +100,33 @@ def test_bonus_adds_the_expert_score_and_gail_ignores_r():
     with_bonus = decompose_rewards(d, np.array([1.0]), sign_aware=True, bonus_coef=0.5)
     np.testing.assert_allclose(with_bonus - base, 0.5 * expert_scores(d))
     np.testing.assert_allclose(imitation_rewards(d), -np.log(1 - d))
+
+
+@settings(max_examples=100, deadline=None)
+@given(teams(n_agents=st.integers(2, 5)), st.floats(0.0, 1.0), st.data())
+def test_uniform_mix_keeps_the_sum_and_floors_every_share(case, mix, data):
+    d, team_r = case
+    active = data.draw(arrays(bool, d.shape))
+    has_active = active.any(axis=1)
+    shares = reward_shares(d, team_r, sign_aware=True, active=active, uniform_mix=mix)
+    np.testing.assert_allclose(shares.sum(axis=1)[has_active], 1.0, rtol=1e-9)
+    assert (shares[~active] == 0).all()
+    floor = mix / np.maximum(active.sum(axis=1, keepdims=True), 1)
+    assert (shares >= np.where(active, floor, 0.0) - 1e-12).all()
+    rewards = decompose_rewards(d, team_r, sign_aware=True, bonus_coef=0.0, active=active, uniform_mix=mix)
+    np.testing.assert_allclose(rewards.sum(axis=1)[has_active], team_r[has_active], atol=1e-9)
+
+
+def test_uniform_mix_ends_are_the_paper_and_uniform_shares():
+    d, team_r = np.array([[0.9, 0.5, 0.01]]), np.array([2.0])
+    paper = reward_shares(d, team_r, sign_aware=True)
+    np.testing.assert_array_equal(reward_shares(d, team_r, sign_aware=True, uniform_mix=0.0), paper)
+    np.testing.assert_allclose(reward_shares(d, team_r, sign_aware=True, uniform_mix=1.0), 1 / 3)
+    half = reward_shares(d, team_r, sign_aware=True, uniform_mix=0.5)
+    np.testing.assert_allclose(half, 0.5 * paper + 0.5 / 3)
+    assert list(np.argsort(half[0])) == list(np.argsort(paper[0]))  # the order of the agents is kept
+    with pytest.raises(ValueError, match="uniform_mix"):
+        mix_with_uniform(paper, 1.5)
 
 
 def test_share_entropy_bounds():

@@ -36,6 +36,21 @@ def test_each_team_rewards_sum_to_its_own_team_reward(team_env_factory, sign_awa
         np.testing.assert_allclose(shares.sum(axis=1), 1.0, atol=1e-9)
 
 
+def test_uniform_mix_moves_the_shares_towards_uniform_and_keeps_the_team_sum(team_env_factory):
+    actions = np.random.default_rng(0).integers(0, 3, 12)
+    shares = {}
+    for mix in (0.0, 0.5):
+        venv = edrd_env(team_env_factory, uniform_mix=mix, seed=0)
+        venv.reset()
+        _, rewards, _, infos = venv.step(actions)
+        np.testing.assert_allclose(rewards.reshape(4, 3).sum(axis=1), [-2.0, -1.0, 0.0, 1.0], atol=1e-5)
+        shares[mix] = np.array([info["reward_share"] for info in infos])
+    np.testing.assert_allclose(shares[0.5], 0.5 * shares[0.0] + 0.5 / 3, atol=1e-9)
+    venv, _ = make_vec_env(team_env_factory, n_envs=1)
+    with pytest.raises(ValueError, match="uniform_mix"):
+        EDRDRewardWrapper(venv, make_demos(), uniform_mix=-0.1)
+
+
 def test_team_mode_leaves_rewards_untouched(team_env_factory):
     venv = edrd_env(team_env_factory, mode="team")
     venv.reset()

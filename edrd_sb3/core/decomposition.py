@@ -48,12 +48,27 @@ def normalize_weights(scores: np.ndarray, active: Optional[np.ndarray] = None) -
     return np.where(positive, scores / np.where(positive, total, 1.0), uniform)
 
 
+def mix_with_uniform(shares: np.ndarray, uniform_mix: float, active: Optional[np.ndarray] = None) -> np.ndarray:
+    """
+    ``(1 - uniform_mix) * shares + uniform_mix / n_active``: still sums to 1 per team, and no active
+    agent's share falls below ``uniform_mix / n_active`` however sure the discriminator is.
+    """
+    if not 0.0 <= uniform_mix <= 1.0:
+        raise ValueError(f"uniform_mix must be in [0, 1], got {uniform_mix}.")
+    shares = np.asarray(shares, dtype=np.float64)
+    if uniform_mix == 0.0:
+        return shares
+    uniform = normalize_weights(np.ones(shares.shape), active)
+    return (1.0 - uniform_mix) * shares + uniform_mix * uniform
+
+
 def reward_shares(
     d: np.ndarray,
     team_reward: np.ndarray,
     sign_aware: bool,
     active: Optional[np.ndarray] = None,
     eps: float = DEFAULT_EPS,
+    uniform_mix: float = 0.0,
 ) -> np.ndarray:
     """
     Share ``alpha_i`` of the team reward for every agent, shape ``(n_teams, n_agents)``.
@@ -61,15 +76,20 @@ def reward_shares(
     :param sign_aware: for ``R >= 0`` the shares follow ``zeta`` (more expert-like, larger share).
         For ``R < 0`` the shares follow the blame scores ``-log(d)`` so the least expert-like agent
         carries most of the penalty. ``False`` reproduces paper eq. 20 literally for every sign.
+    :param uniform_mix: weight of uniform shares mixed in (0: the paper's shares, 1: uniform);
+        see :func:`mix_with_uniform`
     """
     d = np.asarray(d, dtype=np.float64)
     negative = np.asarray(team_reward, dtype=np.float64)[..., None] < 0
     if not sign_aware or not negative.any():
-        return normalize_weights(expert_scores(d, eps), active)
-    blame = normalize_weights(blame_scores(d, eps), active)
-    if negative.all():
-        return np.broadcast_to(blame, d.shape).copy()
-    return np.where(negative, blame, normalize_weights(expert_scores(d, eps), active))
+        shares = normalize_weights(expert_scores(d, eps), active)
+    else:
+        blame = normalize_weights(blame_scores(d, eps), active)
+        if negative.all():
+            shares = np.broadcast_to(blame, d.shape).copy()
+        else:
+            shares = np.where(negative, blame, normalize_weights(expert_scores(d, eps), active))
+    return mix_with_uniform(shares, uniform_mix, active)
 
 
 def decompose_rewards(
@@ -79,6 +99,7 @@ def decompose_rewards(
     bonus_coef: float,
     active: Optional[np.ndarray] = None,
     eps: float = DEFAULT_EPS,
+    uniform_mix: float = 0.0,
 ) -> np.ndarray:
     """
     Per-agent rewards ``r_i = alpha_i * R (+ bonus_coef * zeta_i)``, shape ``(n_teams, n_agents)``.
@@ -86,7 +107,7 @@ def decompose_rewards(
     With ``bonus_coef = 0`` the rewards of a team sum to its team reward (paper Assumption 1).
     Inactive agents get 0.
     """
-    shares = reward_shares(d, team_reward, sign_aware, active, eps)
+    shares = reward_shares(d, team_reward, sign_aware, active, eps, uniform_mix)
     return rewards_from_shares(shares, d, team_reward, bonus_coef, active, eps)
 
 

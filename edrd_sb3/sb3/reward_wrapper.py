@@ -7,7 +7,14 @@ import numpy as np
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper, VecNormalize
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepReturn
 
-from edrd_sb3.core.decomposition import DEFAULT_EPS, imitation_rewards, normalize_weights, reward_shares, rewards_from_shares
+from edrd_sb3.core.decomposition import (
+    DEFAULT_EPS,
+    imitation_rewards,
+    mix_with_uniform,
+    normalize_weights,
+    reward_shares,
+    rewards_from_shares,
+)
 from edrd_sb3.core.layout import TeamLayout, make_layout
 from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.envs.action_mask import strip_action_mask, unmasked_space
@@ -115,6 +122,8 @@ class EDRDRewardWrapper(VecEnvWrapper):
         literal eq. 20; see :func:`edrd_sb3.core.decomposition.reward_shares`
     :param bonus_coef: adds ``bonus_coef * zeta_i`` to every reward (0: shares sum exactly to R)
     :param team_reduction: how slot rewards make the team reward, ``"mean"`` or ``"sum"``
+    :param uniform_mix: with ``mode="edrd"``, the weight of uniform shares mixed into the
+        discriminator's (0: the paper's shares; see :func:`edrd_sb3.core.decomposition.mix_with_uniform`)
     :param reward_model: an existing :class:`~edrd_sb3.core.reward_model.EDRDRewardModel`
     :param eps: clipping of D away from 0 and 1
     :param seed: seed of a reward model built here
@@ -134,6 +143,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
         sign_aware: bool = True,
         bonus_coef: float = 0.0,
         team_reduction: str = DEFAULT_TEAM_REDUCTION,
+        uniform_mix: float = 0.0,
         reward_model: Optional[EDRDRewardModel] = None,
         eps: float = DEFAULT_EPS,
         seed: Optional[int] = None,
@@ -155,6 +165,8 @@ class EDRDRewardWrapper(VecEnvWrapper):
         self.sign_aware = sign_aware
         self.bonus_coef = float(bonus_coef)
         self.team_reduction = team_reduction
+        mix_with_uniform(np.zeros(1), uniform_mix)  # checks the range now, not at the first step
+        self.uniform_mix = float(uniform_mix)
         self.eps = eps
         if reward_model is not None and (demonstrations is not None or reward_model_kwargs):
             raise ValueError("Pass either reward_model= or demonstrations (with its settings), not both.")
@@ -268,7 +280,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
             new_rewards = imitation_rewards(d, active, self.eps)
             shares = normalize_weights(np.ones_like(d), active)
         elif self.mode == "edrd":
-            shares = reward_shares(d, team_r, self.sign_aware, active, self.eps)
+            shares = reward_shares(d, team_r, self.sign_aware, active, self.eps, self.uniform_mix)
             self.reward_model.record_shares(shares)
             new_rewards = rewards_from_shares(shares, d, team_r, self.bonus_coef, active, self.eps)
         else:  # team or uniform, with an imitation bonus on top

@@ -288,9 +288,10 @@ class ExperimentManager:
                 self.reward_model = build_reward_model(
                     venv, self.demonstrations, layout, seed=args.seed, device="cpu", **model_kwargs
                 )
-        self.wrapper = EDRDRewardWrapper(
-            venv, layout=layout, reward_model=self.reward_model, verbose=args.verbose, **wrapper_kwargs
-        )
+        with explained("cannot build the reward wrapper", "fix the edrd.* settings"):
+            self.wrapper = EDRDRewardWrapper(
+                venv, layout=layout, reward_model=self.reward_model, verbose=args.verbose, **wrapper_kwargs
+            )
         observed: VecEnv = CentralStateVecEnv(self.wrapper, layout) if central_state else self.wrapper
         norm_kwargs = hp.normalize_kwargs(hyperparams)
         if norm_kwargs is None:

@@ -115,8 +115,8 @@ def edrd_overlay(
     reward_model = run_reward_model(paths, model_path, env, agent_types)
     if reward_model is None:
         return None
-    sign_aware = bool(hp.split_edrd(paths.read_config())[0]["sign_aware"])
-    return episode_shares(reward_model, episode, sign_aware)
+    wrapper_kwargs = hp.split_edrd(paths.read_config())[0]
+    return episode_shares(reward_model, episode, bool(wrapper_kwargs["sign_aware"]), float(wrapper_kwargs["uniform_mix"]))
 
 
 def run_reward_model(
@@ -143,12 +143,17 @@ def run_reward_model(
     return reward_model
 
 
-def episode_shares(reward_model: EDRDRewardModel, episode: Dict[str, Any], sign_aware: bool) -> Tuple[np.ndarray, np.ndarray]:
+def episode_shares(
+    reward_model: EDRDRewardModel, episode: Dict[str, Any], sign_aware: bool, uniform_mix: float = 0.0
+) -> Tuple[np.ndarray, np.ndarray]:
     """Shares alpha_i and scores D_i, each ``[T, n_agents]``, of a recorded episode (``obs``, ``actions``, ``team_rewards``)."""
     scores = np.stack([reward_model.score(obs, actions) for obs, actions in zip(episode["obs"], episode["actions"])])
     team_r = np.asarray(episode["team_rewards"], dtype=np.float64)
     shares = np.concatenate(
-        [reward_shares(scores[t : t + 1], team_r[t : t + 1], sign_aware=sign_aware) for t in range(len(scores))]
+        [
+            reward_shares(scores[t : t + 1], team_r[t : t + 1], sign_aware=sign_aware, uniform_mix=uniform_mix)
+            for t in range(len(scores))
+        ]
     )
     return shares, scores
 
