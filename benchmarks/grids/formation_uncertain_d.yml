@@ -4,7 +4,8 @@
 # the archived default run (benchmarks/results/formation_collisions): label smoothing (targets 0.75 / 0.25),
 # a 10x stronger R1 penalty, one discriminator update per rollout instead of 5, and 10 expert episodes of
 # demonstrations instead of Table 1's one (640 steps instead of 64). gp100 was the first to reach goals (22 %, seed 0),
-# so two more push on it: a 30x penalty, and the 10x penalty stacked with label smoothing.
+# so two more push on it: a 30x penalty, and the 10x penalty stacked with label smoothing. mix50 leaves D alone and
+# mixes half uniform shares into its shares (edrd.uniform_mix, not in the paper): between EDRD and uniform shares.
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_uncertain_d.yml --seeds 0 -o bench/formation_uncertain_d --jobs 2
 #   python -m edrd_sb3.benchmark report bench/formation_uncertain_d benchmarks/results/formation_collisions --curve-metric success
 envs: [formation-32-0.15]
@@ -25,3 +26,5 @@ variants:
     args: [-params, "edrd.grad_penalty:300.0"]
   - name: gp100_smooth25
     args: [-params, "edrd.grad_penalty:100.0", "edrd.label_smoothing:0.25"]
+  - name: mix50
+    args: [-params, "edrd.uniform_mix:0.5"]
