@@ -39,6 +39,8 @@ def make_parser() -> argparse.ArgumentParser:
     run.add_argument("--seeds", nargs="+", type=int, default=None, help="seeds, e.g. 0 1 2 3 4")
     run.add_argument("--variant", action="append", default=None, metavar="NAME=ARGS",
                      help="named extra train args, e.g. bc500='--bc-epochs 500' (repeatable)")
+    run.add_argument("--only-variant", nargs="+", default=None, metavar="NAME",
+                     help="run only these variants of the grid file, e.g. gp100 mix50")
     run.add_argument("--train-args", default=None, help="extra train args of every cell, one quoted string, e.g. '-n 200000'")
     run.add_argument("--jobs", type=int, default=None, help="local train processes at once (default: one per core); with --ray-address local: the Ray instance's CPUs")
     run.add_argument("--ray-address", default=None, help="run cells as Ray tasks: auto, ray://host:port or local")
@@ -77,6 +79,8 @@ def grid_from_args(args: argparse.Namespace) -> bm.Grid:
             data[key] = value
     if args.variant:
         data["variants"] = [{"name": v.name, "args": list(v.args)} for v in map(bm.parse_variant, args.variant)]
+    if args.only_variant:
+        data = bm.select_variants(data, args.only_variant, args.grid or "the command line")
     if args.train_args is not None:
         data["train_args"] = shlex.split(args.train_args)
     return bm.grid_from_dict(data, args.grid or "the command line")

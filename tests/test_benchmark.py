@@ -331,6 +331,26 @@ def test_grid_yml_of_a_folder_run_in_several_sittings_lists_every_seed_and_rewar
     assert bm.load_grid(str(tmp_path / "grid.yml")).seeds == [7]
 
 
+def test_only_variant_runs_the_named_variants_and_grid_yml_keeps_them_all(tmp_path, capsys):
+    grid_file = os.path.join(ROOT, "benchmarks", "grids", "formation_uncertain_d.yml")
+    bench = str(tmp_path / "bench")
+    benchmark.main(["run", grid_file, "-o", bench, "--seeds", "1", "--only-variant", "gp100", "mix50", "--dry-run"])
+    out = capsys.readouterr().out
+    assert out.count("[pending]") == 2 and "-edrd-gp100-s1 [pending]" in out and "edrd.uniform_mix:0.5" in out
+    with pytest.raises(bm.GridError, match=r"No variant\(s\) \['gp1000'\].*'gp100'"):
+        benchmark.main(["run", grid_file, "-o", bench, "--only-variant", "gp1000", "--dry-run"])
+    full = bm.load_grid(grid_file).to_dict()
+    for names in (["mix50"], ["gp100", "mix50"], ["smooth25"]):  # three sittings
+        bm.save_grid(bench, bm.grid_from_dict(bm.select_variants(full, names, grid_file)))
+    saved = bm.load_grid(os.path.join(bench, "grid.yml"))
+    assert [v.name for v in saved.variants] == ["mix50", "gp100", "smooth25"]
+    changed = bm.select_variants(full, ["mix50"], grid_file)
+    changed["variants"][0] = {"name": "mix50", "args": ["-params", "edrd.uniform_mix:0.25"]}  # same name, other settings
+    bm.save_grid(bench, bm.grid_from_dict(changed))
+    assert bm.load_grid(os.path.join(bench, "grid.yml")).variants[0].args == ("-params", "edrd.uniform_mix:0.25")
+    assert len(bm.load_grid(os.path.join(bench, "grid.yml")).variants) == 1
+
+
 def test_a_cell_waiting_for_a_job_slot_is_queued_not_running(tmp_path, monkeypatch):
     from edrd_sb3.zoo import benchmark as bm
 

@@ -435,25 +435,50 @@ def record_result(bench: str, cell: Cell, result: Mapping[str, Any]) -> None:
     )
 
 
-# Axes a grid run in several sittings splits on the command line (``--seeds 3 4``, ``--reward team``).
-MERGED_AXES = ("envs", "algos", "rewards", "seeds")
+# Axes a grid run in several sittings splits on the command line (``--seeds 3 4``, ``--reward team``,
+# ``--only-variant gp100``).
+MERGED_AXES = ("envs", "algos", "rewards", "seeds", "variants")
+
+
+def _merged_variants(old: List[Dict[str, Any]], new: List[Dict[str, Any]]) -> Optional[List[Dict[str, Any]]]:
+    """Old variants then the new names, or ``None`` when a name comes back with other settings."""
+    by_name = {variant["name"]: variant for variant in old}
+    if any(by_name.get(variant["name"], variant) != variant for variant in new):
+        return None
+    return list(old) + [variant for variant in new if variant["name"] not in by_name]
 
 
 def save_grid(bench: str, grid: Grid) -> None:
     """
     Keep the grid beside its cells (``grid.yml``; cells of earlier grids in the folder stay). A grid that
-    differs from the saved one only in its envs, algos, rewards or seeds (``--seeds 3 4`` after
-    ``--seeds 0 1 2``, ``--reward team`` after ``--reward edrd``) adds them, so ``grid.yml`` (and an archive
-    of the folder) still describes every cell; any other grid replaces it.
+    differs from the saved one only in its envs, algos, rewards, seeds or variants (``--seeds 3 4`` after
+    ``--seeds 0 1 2``, ``--reward team`` after ``--reward edrd``, ``--only-variant b`` after ``a``) adds
+    them, so ``grid.yml`` (and an archive of the folder) still describes every cell; any other grid (or a
+    variant name with other settings) replaces it.
     """
     path = os.path.join(bench, GRID_FILE)
     new = yaml.safe_load(hp.dump_yaml(grid.to_dict()))  # as it reads back (lists, not tuples)
     old = read_yaml(path)
-    if old and {k: v for k, v in old.items() if k not in MERGED_AXES} == {k: v for k, v in new.items() if k not in MERGED_AXES}:
-        for axis in MERGED_AXES:
+    same_rest = old and {k: v for k, v in old.items() if k not in MERGED_AXES} == {
+        k: v for k, v in new.items() if k not in MERGED_AXES
+    }
+    variants = _merged_variants(old.get("variants") or [], new.get("variants") or []) if same_rest else None
+    if variants is not None:
+        for axis in MERGED_AXES[:-1]:
             seen = list(old.get(axis) or [])
             new[axis] = seen + [value for value in new.get(axis) or [] if value not in seen]
+        new["variants"] = variants
     atomic_write_text(path, hp.dump_yaml(new))
+
+
+def select_variants(grid_data: Dict[str, Any], names: Sequence[str], source: str) -> Dict[str, Any]:
+    """The grid (as a mapping) with only the variants named ``names`` (``--only-variant``), in the grid's order."""
+    variants = grid_data.get("variants") or [{"name": "default"}]
+    known = [variant["name"] for variant in variants]
+    unknown = [name for name in names if name not in known]
+    if unknown:
+        raise GridError(f"No variant(s) {unknown} in {source}; its variants: {known}.")
+    return {**grid_data, "variants": [variant for variant in variants if variant["name"] in names]}
 
 
 def finished_run_folders(bench: str) -> List[str]:
