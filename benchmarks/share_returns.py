@@ -77,12 +77,14 @@ def main() -> None:
     reward_model = run_reward_model(paths, paths.final_model, env, agent_types)  # once, not per episode
     if reward_model is None:
         raise SystemExit(f"{root} has no discriminator: run this on an EDRD run.")
-    sign_aware = bool(hp.split_edrd(paths.read_config())[0]["sign_aware"])
+    decomposition = hp.split_edrd(paths.read_config())[0]
     rows: Dict[str, List[Dict[str, Any]]] = defaultdict(list)
     for k in range(args.episodes):
         episode = run_episode(recorder, expert, args.seed + k)
         episode["team_rewards"] = np.asarray(recorder.team_rewards)
-        shares, scores = episode_shares(reward_model, episode, sign_aware)
+        shares, scores = episode_shares(
+            reward_model, episode, bool(decomposition["sign_aware"]), float(decomposition["uniform_mix"])
+        )
         team_r = episode["team_rewards"]
         order = np.argsort(-scores.mean(axis=0))  # rank 0: the most expert-like agent of the episode
         share_returns = (shares * team_r[:, None]).sum(axis=0)[order]
