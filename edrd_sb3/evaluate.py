@@ -115,6 +115,9 @@ def make_parser() -> argparse.ArgumentParser:
                         help="episode k is reset with seed + k (default: the run's --seed + 10000, the episodes of "
                              "train's final evaluation, never those of the demonstrations)")
     parser.add_argument("--stochastic", action="store_true", help="sample actions instead of the most likely one")
+    parser.add_argument("--each-map", action="store_true",
+                        help="formation: episode k plays pool map k %% n_maps (with -n 100: every held-out map once) "
+                             "instead of a random map per episode")
     parser.add_argument("--gif", default=None, metavar="OUT.gif", help="also record one episode to this GIF")
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY:VALUE",
                         help="env overrides on top of the run's own, e.g. N:4")
@@ -154,13 +157,13 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
         args.seed = int(saved.get("seed") or 0) + TEST_SEED_OFFSET
     results = evaluate_team_policy(
         model, env, n_episodes=args.n_episodes, env_kwargs=env_kwargs, seed=args.seed,
-        deterministic=deterministic, vecnormalize=vecnormalize,
+        deterministic=deterministic, vecnormalize=vecnormalize, each_map=args.each_map,
     )
     title = (
         f"{args.algo} on {env}: {model_path}"
         f"{' (+ ' + os.path.basename(vecnormalize) + ')' if vecnormalize else ''}, {args.n_episodes} "
         f"{'deterministic' if deterministic else 'stochastic'} episodes, seeds {args.seed}..{args.seed + args.n_episodes - 1}"
-        f"{', env kwargs ' + str(env_kwargs) if env_kwargs else ''}"
+        f"{', env kwargs ' + str(env_kwargs) if env_kwargs else ''}{', map k % n_maps in episode k' if args.each_map else ''}"
     )
     print(format_table(results, title), file=out)
     if args.gif is not None:

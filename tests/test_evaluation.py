@@ -137,3 +137,31 @@ def test_a_continued_run_keeps_the_carried_curve_even_without_evaluating_again(t
     model.learn(48, callback=second, reset_num_timesteps=False)  # no evaluation is due: the carried curve is written
     with np.load(tmp_path / "b" / "evaluations.npz") as data:
         assert data["timesteps"].tolist() == [0, 24, 48]
+
+
+def test_each_map_plays_every_pool_map_once_whatever_the_seed():
+    from edrd_sb3.envs.formation import FormationEnv
+
+    played = []
+
+    class RecordingFormation(FormationEnv):
+        def reset(self, seed=None, options=None):
+            out = super().reset(seed=seed, options=options)
+            played.append(self.map_index)
+            return out
+
+    def factory():
+        return RecordingFormation(map_size=32, obstacle_density=0.05, n_maps=3, max_steps=6)
+
+    # the model's VecEnv gets plain copies: SuperSuit cloudpickles its factory, which rebinds a local class's methods
+    model, venv = tiny_ppo(lambda: FormationEnv(map_size=32, obstacle_density=0.05, n_maps=3, max_steps=6))
+    first = evaluate_team_policy(model, factory, n_episodes=6, seed=0, each_map=True)
+    assert played[-6:] == [0, 1, 2, 0, 1, 2]
+    other_seeds = evaluate_team_policy(model, factory, n_episodes=6, seed=500, each_map=True)
+    # a deterministic policy from the map's fixed starts: the map alone decides the episode
+    np.testing.assert_array_equal(first["team_return"], other_seeds["team_return"])
+    evaluate_team_policy(model, factory, n_episodes=6, seed=0)
+    assert played[-6:] != [0, 1, 2, 0, 1, 2]  # without it, maps are drawn at random
+    with pytest.raises(ValueError, match="map pool"):
+        evaluate_team_policy(model, TeamTestEnv(), n_episodes=1, each_map=True)
+    venv.close()

@@ -13,18 +13,19 @@ from edrd_sb3.experts.base import Expert
 from edrd_sb3.core.layout import default_agent_type
 
 
-def run_episode(env: Any, expert: Expert, seed: Optional[int]) -> Dict[str, Any]:
+def run_episode(env: Any, expert: Expert, seed: Optional[int], options: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
     """
     Play one episode of ``expert`` in a PettingZoo ParallelEnv (the one episode player of the package).
 
     :param env: the ParallelEnv, reset with ``seed``
     :param expert: the demonstrator, reset after the env
     :param seed: seed of ``env.reset`` and ``expert.reset``
+    :param options: ``options`` of ``env.reset`` (e.g. the formation env's ``{"map_index": k}``)
     :return: ``"obs"`` and ``"actions"`` stacked ``[T, n_agents, ...]``, the team ``"return"`` and the
         last step's ``"infos"`` (per agent; e.g. the formation env's episode metrics)
     """
     agents = list(env.possible_agents)
-    observations, _ = env.reset(seed=seed)
+    observations, _ = env.reset(seed=seed, options=options)
     expert.reset(env, observations, seed)
     obs_rows: List[np.ndarray] = []
     act_rows: List[np.ndarray] = []

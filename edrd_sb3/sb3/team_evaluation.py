@@ -128,6 +128,7 @@ def evaluate_team_policy(
     seed: int = 0,
     deterministic: bool = True,
     vecnormalize: Optional[Union[VecNormalize, str]] = None,
+    each_map: bool = False,
 ) -> Dict[str, np.ndarray]:
     """
     Play ``n_episodes`` team episodes with ``model`` acting for every agent and score them on the
@@ -141,6 +142,8 @@ def evaluate_team_policy(
     :param deterministic: take the policy's most likely action instead of sampling
     :param vecnormalize: the ``VecNormalize`` (or the path of its ``vecnormalize.pkl``) whose
         observation statistics the model was trained with; used frozen
+    :param each_map: for envs with a map pool (``n_maps``, e.g. formation): episode ``k`` plays map
+        ``k % n_maps`` instead of a map drawn at random, so ``n_episodes = n_maps`` scores every map once
     :return: arrays of shape ``(n_episodes,)``: ``"team_return"`` (sum over steps of the mean
         reward of the agents), ``"ep_length"`` (steps) and one per env metric (NaN in episodes
         that did not report it)
@@ -149,12 +152,15 @@ def evaluate_team_policy(
         raise ValueError(f"n_episodes must be at least 1, got {n_episodes}.")
     spec = env_spec_or_none(env)
     par_env = make_parallel_env(env, env_kwargs)
+    n_maps = getattr(par_env.unwrapped, "n_maps", None) if each_map else None
+    if each_map and not n_maps:
+        raise ValueError(f"each_map needs an env with a map pool (an `n_maps` attribute, e.g. formation-*); {env!r} has none.")
     if isinstance(vecnormalize, VecNormalize):
         vecnormalize = frozen_vecnormalize(vecnormalize)
     expert = SB3PolicyExpert(model, deterministic=deterministic, vecnormalize=vecnormalize, env=par_env)
     recorder = EpisodeRecorder(par_env)
     try:
-        return _play(recorder, expert, n_episodes, seed, spec.episode_metrics if spec else None)
+        return _play(recorder, expert, n_episodes, seed, spec.episode_metrics if spec else None, n_maps)
     finally:
         if not isinstance(env, ParallelEnv):
             par_env.close()
@@ -197,11 +203,16 @@ def record_team_episode(
 
 
 def _play(
-    recorder: EpisodeRecorder, expert: SB3PolicyExpert, n_episodes: int, seed: int, spec_metrics: Optional[Any]
+    recorder: EpisodeRecorder,
+    expert: SB3PolicyExpert,
+    n_episodes: int,
+    seed: int,
+    spec_metrics: Optional[Any],
+    n_maps: Optional[int] = None,
 ) -> Dict[str, np.ndarray]:
     returns, lengths, metrics = [], [], []
     for k in range(n_episodes):
-        episode = run_episode(recorder, expert, seed + k)
+        episode = run_episode(recorder, expert, seed + k, None if n_maps is None else {"map_index": k % n_maps})
         returns.append(episode["return"])
         lengths.append(len(episode["obs"]))
         metrics.append(episode_metrics(recorder, spec_metrics))
