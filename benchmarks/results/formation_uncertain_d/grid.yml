@@ -7,6 +7,7 @@ rewards:
 seeds:
 - 0
 - 1
+- 2
 train_args:
 - --verbose
 - '0'
@@ -29,3 +30,16 @@ variants:
   - -params
   - n_demos:640
   name: demos640
+- args:
+  - -params
+  - edrd.grad_penalty:300.0
+  name: gp300
+- args:
+  - -params
+  - edrd.grad_penalty:100.0
+  - edrd.label_smoothing:0.25
+  name: gp100_smooth25
+- args:
+  - -params
+  - edrd.uniform_mix:0.5
+  name: mix50

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 56.36
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_budget/formation-32-0.15-rmappo-team-n4m-s0/rmappo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-18T03:41:19Z'
+variant: n4m
+variant_args: []
+wall_time_s: 3192.8
