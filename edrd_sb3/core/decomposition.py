@@ -48,13 +48,19 @@ def normalize_weights(scores: np.ndarray, active: Optional[np.ndarray] = None) -
     return np.where(positive, scores / np.where(positive, total, 1.0), uniform)
 
 
+def check_uniform_mix(uniform_mix: float) -> float:
+    """``uniform_mix`` as a float, or a ``ValueError`` when it is outside ``[0, 1]``."""
+    if not 0.0 <= uniform_mix <= 1.0:
+        raise ValueError(f"uniform_mix must be in [0, 1], got {uniform_mix}.")
+    return float(uniform_mix)
+
+
 def mix_with_uniform(shares: np.ndarray, uniform_mix: float, active: Optional[np.ndarray] = None) -> np.ndarray:
     """
     ``(1 - uniform_mix) * shares + uniform_mix / n_active``: still sums to 1 per team, and no active
     agent's share falls below ``uniform_mix / n_active`` however sure the discriminator is.
     """
-    if not 0.0 <= uniform_mix <= 1.0:
-        raise ValueError(f"uniform_mix must be in [0, 1], got {uniform_mix}.")
+    check_uniform_mix(uniform_mix)
     shares = np.asarray(shares, dtype=np.float64)
     if uniform_mix == 0.0:
         return shares

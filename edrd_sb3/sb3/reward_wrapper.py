@@ -9,8 +9,8 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepR
 
 from edrd_sb3.core.decomposition import (
     DEFAULT_EPS,
+    check_uniform_mix,
     imitation_rewards,
-    mix_with_uniform,
     normalize_weights,
     reward_shares,
     rewards_from_shares,
@@ -165,8 +165,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
         self.sign_aware = sign_aware
         self.bonus_coef = float(bonus_coef)
         self.team_reduction = team_reduction
-        mix_with_uniform(np.zeros(1), uniform_mix)  # checks the range now, not at the first step
-        self.uniform_mix = float(uniform_mix)
+        self.uniform_mix = check_uniform_mix(uniform_mix)  # now, not at the first step
         self.eps = eps
         if reward_model is not None and (demonstrations is not None or reward_model_kwargs):
             raise ValueError("Pass either reward_model= or demonstrations (with its settings), not both.")
