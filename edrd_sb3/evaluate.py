@@ -19,7 +19,7 @@ from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.envs.registry import evaluation_env_kwargs, env_agent_types, import_env_modules
 from edrd_sb3.sb3.policies import load_model
 from edrd_sb3.sb3.team_evaluation import (
-    EP_LENGTH, TEAM_RETURN, TEST_SEED_OFFSET, evaluate_team_policy, nan_mean, nan_std, record_team_episode,
+    EP_LENGTH, TEAM_RETURN, TEST_SEED_OFFSET, evaluate_team_policy, map_pool_size, nan_mean, nan_std, record_team_episode,
 )
 from edrd_sb3.zoo.parsing import parse_key_values
 from edrd_sb3.zoo.runs import RunPaths, find_run, run_env_kwargs, run_ids, vecnormalize_for_model
@@ -115,9 +115,11 @@ def make_parser() -> argparse.ArgumentParser:
                         help="episode k is reset with seed + k (default: the run's --seed + 10000, the episodes of "
                              "train's final evaluation, never those of the demonstrations)")
     parser.add_argument("--stochastic", action="store_true", help="sample actions instead of the most likely one")
-    parser.add_argument("--each-map", action="store_true",
-                        help="formation: episode k plays pool map k %% n_maps (with -n 100: every held-out map once) "
-                             "instead of a random map per episode")
+    parser.add_argument("--maps", choices=("each", "drawn"), default="each",
+                        help="envs with a map pool (formation): 'each' plays pool map k %% n_maps in episode k (with "
+                             "-n 100: every held-out map once, as train's final evaluation), 'drawn' a random map per episode")
+    parser.add_argument("--each-map", dest="maps", action="store_const", const="each",
+                        help="the same as --maps each (the default since 2026-12-18)")
     parser.add_argument("--gif", default=None, metavar="OUT.gif", help="also record one episode to this GIF")
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY:VALUE",
                         help="env overrides on top of the run's own, e.g. N:4")
@@ -157,13 +159,14 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
         args.seed = int(saved.get("seed") or 0) + TEST_SEED_OFFSET
     results = evaluate_team_policy(
         model, env, n_episodes=args.n_episodes, env_kwargs=env_kwargs, seed=args.seed,
-        deterministic=deterministic, vecnormalize=vecnormalize, each_map=args.each_map,
+        deterministic=deterministic, vecnormalize=vecnormalize,
+        each_map="auto" if args.maps == "each" else False,
     )
     title = (
         f"{args.algo} on {env}: {model_path}"
         f"{' (+ ' + os.path.basename(vecnormalize) + ')' if vecnormalize else ''}, {args.n_episodes} "
         f"{'deterministic' if deterministic else 'stochastic'} episodes, seeds {args.seed}..{args.seed + args.n_episodes - 1}"
-        f"{', env kwargs ' + str(env_kwargs) if env_kwargs else ''}{', map k % n_maps in episode k' if args.each_map else ''}"
+        f"{', env kwargs ' + str(env_kwargs) if env_kwargs else ''}{', map k % n_maps in episode k' if args.maps == 'each' and map_pool_size(env, env_kwargs) else ''}"
     )
     print(format_table(results, title), file=out)
     if args.gif is not None:

@@ -71,6 +71,11 @@ def make_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--final-eval-episodes", type=int, default=100, help="team episodes of the final model's evaluation (0: skip)"
     )
+    parser.add_argument(
+        "--final-eval-maps", choices=("each", "drawn"), default="each",
+        help="envs with a map pool (formation): 'each' plays pool map k %% n_maps in episode k (the default 100 "
+             "episodes: every held-out map once), 'drawn' draws a map per episode (train's protocol before 2026-12-18)",
+    )
     parser.add_argument("--save-freq", type=int, default=-1, help="checkpoint every that many model timesteps (<= 0: never)")
     parser.add_argument(
         "-params", "--hyperparams", nargs="+", action="extend", default=[], metavar="KEY:VALUE", help="override hyperparameters with literals (numbers, true/false, None, lists, dicts), e.g. n_steps:64 edrd.sign_aware:false"

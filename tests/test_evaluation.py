@@ -164,4 +164,9 @@ def test_each_map_plays_every_pool_map_once_whatever_the_seed():
     assert played[-6:] != [0, 1, 2, 0, 1, 2]  # without it, maps are drawn at random
     with pytest.raises(ValueError, match="map pool"):
         evaluate_team_policy(model, TeamTestEnv(), n_episodes=1, each_map=True)
+    auto = evaluate_team_policy(model, factory, n_episodes=6, seed=500, each_map="auto")
+    assert played[-6:] == [0, 1, 2, 0, 1, 2]
+    np.testing.assert_array_equal(auto["team_return"], first["team_return"])
+    with pytest.raises(ValueError, match="'auto'"):
+        evaluate_team_policy(model, factory, n_episodes=1, each_map="yes")
     venv.close()

@@ -1,5 +1,6 @@
 """The formation grid world: API, collisions, rewards, metrics, maps, seeding, SuperSuit, the expert."""
 
+import io
 import math
 import pickle
 
@@ -314,6 +315,34 @@ def test_train_scores_its_final_model_on_held_out_maps(tmp_path):
          "--eval-freq", "0", "--final-eval-episodes", "1", "-params", "n_envs:1", "n_steps:32", "batch_size:32", "n_epochs:1"]
     )
     assert summary["final_eval_env_kwargs"] == {"map_pool": "eval"}
+
+
+@pytest.mark.parametrize("maps", ["each", "drawn"])
+def test_train_final_evaluation_plays_every_held_out_map_once(tmp_path, monkeypatch, maps):
+    from edrd_sb3 import evaluate, train
+
+    played = []
+    reset = FormationEnv.reset
+
+    def recording_reset(self, seed=None, options=None):
+        out = reset(self, seed=seed, options=options)
+        played.append((self.map_pool, self.map_index))
+        return out
+
+    monkeypatch.setattr(FormationEnv, "reset", recording_reset)
+    summary = train.main(
+        ["--algo", "ppo", "--env", "formation-32-0.15", "--reward", "team", "-n", "64", "-f", str(tmp_path), "--verbose", "0",
+         "--eval-freq", "0", "--final-eval-episodes", "6", "--final-eval-maps", maps, "--env-kwargs", "n_maps:3",
+         "-params", "n_envs:1", "n_steps:32", "batch_size:32", "n_epochs:1"]
+    )
+    final = [index for pool, index in played if pool == "eval"][-6:]
+    assert summary["final_eval_maps"] == maps
+    # drawn: the maps of episode seeds 10000..10005, not the pool in order
+    assert (final == [0, 1, 2, 0, 1, 2]) == (maps == "each")
+    # evaluate with the same protocol replays train's final evaluation
+    again = evaluate.main(["--algo", "ppo", "--env", "formation-32-0.15", "-f", str(tmp_path), "-n", "6", "--maps", maps],
+                          out=io.StringIO())
+    assert again["team_return"].mean() == pytest.approx(summary["final_mean_team_return"])
 
 
 def test_final_infos_say_how_close_an_unfinished_team_got():

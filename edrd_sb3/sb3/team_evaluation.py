@@ -120,6 +120,16 @@ def episode_metrics(env: EpisodeRecorder, spec_metrics: Optional[Any] = None) ->
     return metrics
 
 
+def map_pool_size(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = None) -> Optional[int]:
+    """Number of maps in the env's map pool (``n_maps``, e.g. formation), None for envs without one."""
+    par_env = make_parallel_env(env, env_kwargs)
+    try:
+        return getattr(par_env.unwrapped, "n_maps", None)
+    finally:
+        if not isinstance(env, ParallelEnv):
+            par_env.close()
+
+
 def evaluate_team_policy(
     model: BaseAlgorithm,
     env: EnvLike,
@@ -128,7 +138,7 @@ def evaluate_team_policy(
     seed: int = 0,
     deterministic: bool = True,
     vecnormalize: Optional[Union[VecNormalize, str]] = None,
-    each_map: bool = False,
+    each_map: Union[bool, str] = False,
 ) -> Dict[str, np.ndarray]:
     """
     Play ``n_episodes`` team episodes with ``model`` acting for every agent and score them on the
@@ -143,7 +153,8 @@ def evaluate_team_policy(
     :param vecnormalize: the ``VecNormalize`` (or the path of its ``vecnormalize.pkl``) whose
         observation statistics the model was trained with; used frozen
     :param each_map: for envs with a map pool (``n_maps``, e.g. formation): episode ``k`` plays map
-        ``k % n_maps`` instead of a map drawn at random, so ``n_episodes = n_maps`` scores every map once
+        ``k % n_maps`` instead of a map drawn at random, so ``n_episodes = n_maps`` scores every map once;
+        ``"auto"``: do so if the env has a map pool, draw nothing special otherwise
     :return: arrays of shape ``(n_episodes,)``: ``"team_return"`` (sum over steps of the mean
         reward of the agents), ``"ep_length"`` (steps) and one per env metric (NaN in episodes
         that did not report it)
@@ -152,8 +163,10 @@ def evaluate_team_policy(
         raise ValueError(f"n_episodes must be at least 1, got {n_episodes}.")
     spec = env_spec_or_none(env)
     par_env = make_parallel_env(env, env_kwargs)
+    if each_map not in (True, False, "auto"):
+        raise ValueError(f"each_map must be True, False or 'auto', got {each_map!r}.")
     n_maps = getattr(par_env.unwrapped, "n_maps", None) if each_map else None
-    if each_map and not n_maps:
+    if each_map is True and not n_maps:
         raise ValueError(f"each_map needs an env with a map pool (an `n_maps` attribute, e.g. formation-*); {env!r} has none.")
     if isinstance(vecnormalize, VecNormalize):
         vecnormalize = frozen_vecnormalize(vecnormalize)

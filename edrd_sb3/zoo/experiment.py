@@ -38,7 +38,7 @@ from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 from edrd_sb3.sb3.recurrent import chunk_training_sequences
 from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper, build_reward_model, uses_discriminator
 from edrd_sb3.sb3.team_evaluation import (
-    EVAL_SEED_OFFSET, TEAM_RETURN, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy, nan_mean, nan_std,
+    EVAL_SEED_OFFSET, TEAM_RETURN, TEST_SEED_OFFSET, TeamEvalCallback, evaluate_team_policy, map_pool_size, nan_mean, nan_std,
 )
 from edrd_sb3.sb3.vec_env import TeamVecMonitor, find_wrapper, make_vec_env
 from edrd_sb3.zoo import hyperparams as hp
@@ -466,6 +466,7 @@ class ExperimentManager:
                 env_kwargs=eval_kwargs,
                 seed=args.seed + TEST_SEED_OFFSET,
                 vecnormalize=self.vec_normalize,
+                each_map="auto" if args.final_eval_maps == "each" else False,
             )
             returns = results["team_return"]
             if eval_kwargs != self.env_kwargs:
@@ -473,6 +474,8 @@ class ExperimentManager:
             summary["final_mean_team_return"] = float(returns.mean())
             summary["final_std_team_return"] = float(returns.std())
             summary["final_eval_episodes"] = len(returns)
+            if map_pool_size(args.env, eval_kwargs):
+                summary["final_eval_maps"] = args.final_eval_maps
             final_metrics = {k: v for k, v in results.items() if k != TEAM_RETURN}
         self.summary = summary
         # summary.yml: what benchmark/report read (a finished run has `interrupted: null`)
