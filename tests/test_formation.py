@@ -233,6 +233,15 @@ def test_env_copies_share_each_pool_map_once(monkeypatch):
     for k in range(10):
         env.pool_map(k)
     assert len(formation._MAP_CACHE) == 3 and env._map_entry(9) is env._map_entry(9)  # the most recent maps stay
+    assert formation._MAP_CACHE.nbytes == sum(a.nbytes for e in formation._MAP_CACHE.values() for a in e)
+
+
+def test_a_pool_map_does_not_depend_on_the_pool_size():
+    """benchmarks/grids/formation_fresh_maps.yml trains on 100000 maps and still evaluates on the 100 held-out ones."""
+    small, large = FormationEnv(map_size=32, map_pool="eval"), FormationEnv(map_size=32, map_pool="eval", n_maps=100000)
+    for k in (0, 57, 99):
+        np.testing.assert_array_equal(small.pool_map(k), large.pool_map(k))
+    assert not (FormationEnv(map_size=32, n_maps=100000).pool_map(57) == small.pool_map(57)).all()
 
 
 @pytest.mark.parametrize(

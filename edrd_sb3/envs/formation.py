@@ -31,7 +31,17 @@ MAP_POOLS = ("train", "eval")
 # on the key below, so the 32 copies of a vec env (and its eval env) build each map once instead of once each.
 # 100 maps of 512x512 take about 210 MB (2.1 MB each).
 _CACHE_BYTES = 512 * 2**20
-_MAP_CACHE: "OrderedDict[tuple, Tuple[np.ndarray, np.ndarray, np.ndarray]]" = OrderedDict()
+
+
+class _MapCache(OrderedDict):
+    """An LRU dict of map entries that keeps the bytes it holds (summing them per insert is slow with many maps)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.nbytes = 0
+
+
+_MAP_CACHE: "OrderedDict[tuple, Tuple[np.ndarray, np.ndarray, np.ndarray]]" = _MapCache()
 
 
 def _cached_map_entry(key: tuple, build) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -44,10 +54,10 @@ def _cached_map_entry(key: tuple, build) -> Tuple[np.ndarray, np.ndarray, np.nda
     for array in entry:
         array.setflags(write=False)  # shared between env copies: nobody may write into it
     _MAP_CACHE[key] = entry
-    total = sum(a.nbytes for e in _MAP_CACHE.values() for a in e)
-    while len(_MAP_CACHE) > 1 and total > _CACHE_BYTES:
+    _MAP_CACHE.nbytes += sum(a.nbytes for a in entry)
+    while len(_MAP_CACHE) > 1 and _MAP_CACHE.nbytes > _CACHE_BYTES:
         _, dropped = _MAP_CACHE.popitem(last=False)
-        total -= sum(a.nbytes for a in dropped)
+        _MAP_CACHE.nbytes -= sum(a.nbytes for a in dropped)
     return entry
 
 
