@@ -76,6 +76,11 @@ def make_parser() -> argparse.ArgumentParser:
         help="envs with a map pool (formation): 'each' plays pool map k %% n_maps in episode k (the default 100 "
              "episodes: every held-out map once), 'drawn' draws a map per episode (train's protocol before 2026-12-18)",
     )
+    parser.add_argument(
+        "--final-eval-train-maps", action=argparse.BooleanOptionalAction, default=True,
+        help="envs with held-out maps (formation): also score the final model on its training maps, the same way "
+             "(summary's final_metrics train_maps_*)",
+    )
     parser.add_argument("--save-freq", type=int, default=-1, help="checkpoint every that many model timesteps (<= 0: never)")
     parser.add_argument(
         "-params", "--hyperparams", nargs="+", action="extend", default=[], metavar="KEY:VALUE", help="override hyperparameters with literals (numbers, true/false, None, lists, dicts), e.g. n_steps:64 edrd.sign_aware:false"

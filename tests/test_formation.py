@@ -6,6 +6,7 @@ import pickle
 
 import numpy as np
 import pytest
+import yaml
 from pettingzoo.test import parallel_api_test
 
 from edrd_sb3.envs import formation, get_env_spec
@@ -352,6 +353,13 @@ def test_train_final_evaluation_plays_every_held_out_map_once(tmp_path, monkeypa
     again = evaluate.main(["--algo", "ppo", "--env", "formation-32-0.15", "-f", str(tmp_path), "-n", "6", "--maps", maps],
                           out=io.StringIO())
     assert again["team_return"].mean() == pytest.approx(summary["final_mean_team_return"])
+    # and on the training maps (the generalisation gap in one summary)
+    on_train = evaluate.main(["--algo", "ppo", "--env", "formation-32-0.15", "-f", str(tmp_path), "-n", "6", "--maps", maps,
+                              "--env-kwargs", "map_pool:train"], out=io.StringIO())
+    assert on_train["team_return"].mean() == pytest.approx(summary["final_train_maps_team_return"])
+    record = yaml.safe_load((tmp_path / "ppo" / "formation-32-0.15_1" / "summary.yml").read_text(encoding="utf-8"))
+    assert record["final_metrics"]["train_maps_success"]["mean"] == pytest.approx(on_train["success"].mean())
+    assert [index for pool, index in played if pool == "train"][-6:] == ([0, 1, 2, 0, 1, 2] if maps == "each" else final)
 
 
 def test_final_infos_say_how_close_an_unfinished_team_got():

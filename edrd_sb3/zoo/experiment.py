@@ -54,6 +54,9 @@ from edrd_sb3.zoo.snapshots import (
     save_snapshot,
 )
 
+# what the final evaluation also measures on the training maps of a map-pool env (summary's final_metrics train_maps_*)
+TRAIN_MAPS_METRICS = (TEAM_RETURN, "success", "collision")
+
 
 def git_commit() -> Optional[str]:
     """Short commit of the source tree this package runs from (``None`` outside a git checkout)."""
@@ -459,24 +462,23 @@ class ExperimentManager:
             )
         elif args.final_eval_episodes > 0:
             eval_kwargs = evaluation_env_kwargs(args.env, self.env_kwargs)
-            results = evaluate_team_policy(
-                model,
-                args.env,
-                n_episodes=args.final_eval_episodes,
-                env_kwargs=eval_kwargs,
-                seed=args.seed + TEST_SEED_OFFSET,
-                vecnormalize=self.vec_normalize,
-                each_map="auto" if args.final_eval_maps == "each" else False,
-            )
+            results = self._evaluate_final(eval_kwargs)
             returns = results["team_return"]
             if eval_kwargs != self.env_kwargs:
                 summary["final_eval_env_kwargs"] = eval_kwargs
             summary["final_mean_team_return"] = float(returns.mean())
             summary["final_std_team_return"] = float(returns.std())
             summary["final_eval_episodes"] = len(returns)
+            final_metrics = {k: v for k, v in results.items() if k != TEAM_RETURN}
             if map_pool_size(args.env, eval_kwargs):
                 summary["final_eval_maps"] = args.final_eval_maps
-            final_metrics = {k: v for k, v in results.items() if k != TEAM_RETURN}
+                if args.final_eval_train_maps and eval_kwargs != self.env_kwargs:
+                    # the same model on its own training maps: how much of the held-out score is generalisation
+                    on_train = self._evaluate_final(self.env_kwargs)
+                    for name in TRAIN_MAPS_METRICS:
+                        if name in on_train:
+                            final_metrics[f"train_maps_{name}"] = on_train[name]
+                    summary["final_train_maps_team_return"] = float(on_train[TEAM_RETURN].mean())
         self.summary = summary
         # summary.yml: what benchmark/report read (a finished run has `interrupted: null`)
         record = {**summary, "seed": args.seed, "commit": self.commit}
@@ -485,6 +487,19 @@ class ExperimentManager:
         }
         atomic_write_text(paths.summary, hp.dump_yaml(record))
         return summary
+
+    def _evaluate_final(self, env_kwargs: Dict[str, Any]) -> Dict[str, np.ndarray]:
+        """The final model on the final evaluation's episodes of the env built with ``env_kwargs``."""
+        args = self.args
+        return evaluate_team_policy(
+            self.model,
+            args.env,
+            n_episodes=args.final_eval_episodes,
+            env_kwargs=env_kwargs,
+            seed=args.seed + TEST_SEED_OFFSET,
+            vecnormalize=self.vec_normalize,
+            each_map="auto" if args.final_eval_maps == "each" else False,
+        )
 
     def run(self) -> Dict[str, Any]:
         """:meth:`setup`, :meth:`learn`, :meth:`finish`."""
