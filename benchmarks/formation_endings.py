@@ -1,0 +1,130 @@
+"""
+How a trained formation team's episodes end: at the goal, in a collision (by kind), or at the time limit.
+
+Plays a run's final model on every map of a pool once (as train's final evaluation does) and, for the
+episodes that end in a collision, says what collided (``border``, ``obstacle``, ``vertex``: two agents
+move into one cell, ``swap``: two agents trade cells), how many agents stood on their goal cells just
+before, whether one of those stepped off its goal in the colliding move, and the agents' mean BFS
+distance to their goals then. It tells a team that crashes on the way from one that crashes on arrival
+(where ``park_on_goal:True``, an arrived agent stays put, would remove the crash). For an EDRD run it
+also scores the crashing step with the run's discriminator: the D of the agent that hit the border or
+an obstacle against its teammates', and the share of the collision step's team reward it was charged.
+
+    python benchmarks/formation_endings.py bench/formation_uncertain_d/formation-32-0.15-rmappo-edrd-gp100_smooth25-s2
+    python benchmarks/formation_endings.py RUN --pool train
+"""
+
+import argparse
+from collections import Counter
+from typing import Any, Dict, List, Optional
+
+import numpy as np
+from pettingzoo.utils.wrappers import BaseParallelWrapper
+
+from edrd_sb3.core.decomposition import reward_shares
+from edrd_sb3.data.recorder import run_episode
+from edrd_sb3.envs.formation import MOVES
+from edrd_sb3.envs.registry import env_agent_types, evaluation_env_kwargs, make_parallel_env
+from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
+from edrd_sb3.sb3.team_evaluation import TEST_SEED_OFFSET
+from edrd_sb3.zoo import hyperparams as hp
+from edrd_sb3.zoo.benchmark import finished_run_folders
+from edrd_sb3.zoo.gif import run_reward_model
+from edrd_sb3.zoo.runs import RunPaths, run_env_kwargs, vecnormalize_for_model
+
+
+class LastMove(BaseParallelWrapper):
+    """Keeps the positions and actions of the last step (before it was taken) and its team reward."""
+
+    def step(self, actions):
+        env = self.env.unwrapped
+        self.before = [tuple(p) for p in env.positions]
+        self.actions = [int(actions[a]) for a in env.possible_agents]
+        out = self.env.step(actions)
+        self.team_reward = float(np.mean(list(out[1].values())))
+        return out
+
+
+def crasher(env: LastMove) -> Optional[int]:
+    """The agent whose move left the map or entered an obstacle (None for agent-agent collisions)."""
+    base = env.unwrapped
+    height, width = base.obstacles.shape
+    for i, ((r, c), act) in enumerate(zip(env.before, env.actions)):
+        r, c = r + MOVES[act][0], c + MOVES[act][1]
+        if not (0 <= r < height and 0 <= c < width) or base.obstacles[r, c]:
+            return i
+    return None
+
+
+def ending(env: LastMove, episode: Dict[str, Any], reward_model: Optional[Any], decomposition: Dict[str, Any]) -> Dict[str, object]:
+    """What ended the episode that ``env`` just finished (``episode``: its recorded obs and actions)."""
+    base = env.unwrapped
+    metrics = base.episode_metrics()
+    if metrics["success"]:
+        return {"outcome": "goal"}
+    if not metrics["collision"]:
+        return {"outcome": "time limit", "goal_distance": metrics["mean_goal_distance"]}
+    goals = [tuple(g) for g in base.goals]
+    on_goal = [cell == goal for cell, goal in zip(env.before, goals)]
+    left_goal = any(was and act != 0 for was, act in zip(on_goal, env.actions))
+    distance = float(np.mean([base.goal_distances[i][cell] for i, cell in enumerate(env.before)]))
+    out = {"outcome": f"collision: {base.last_collision}", "on_goal": sum(on_goal), "left_goal": left_goal,
+           "goal_distance": distance}
+    i = crasher(env)
+    out["crasher"] = i
+    if reward_model is not None and i is not None:
+        scores = reward_model.score(episode["obs"][-1], episode["actions"][-1])[None]
+        shares = reward_shares(scores, np.array([env.team_reward]), sign_aware=bool(decomposition["sign_aware"]),
+                               uniform_mix=float(decomposition["uniform_mix"]))[0]
+        out.update(crasher_d=float(scores[0, i]), others_d=float(np.delete(scores[0], i).mean()), crasher_share=float(shares[i]))
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("run", help="a run folder (or a benchmark cell holding one)")
+    parser.add_argument("--pool", choices=("eval", "train"), default="eval", help="held-out or training maps")
+    parser.add_argument("-n", "--episodes", type=int, default=None, help="default: every map of the pool once")
+    args = parser.parse_args()
+
+    found = finished_run_folders(args.run)
+    if len(found) != 1:
+        raise SystemExit(f"Expected one finished run folder under {args.run}, found {len(found)}: {found}")
+    root = found[0]
+    saved = RunPaths(root, "").read_args()
+    env_name = saved["env"]
+    paths = RunPaths(root, env_name)
+    kwargs = {**evaluation_env_kwargs(env_name, run_env_kwargs(paths)), "map_pool": args.pool}
+    env = LastMove(make_parallel_env(env_name, kwargs))
+    expert = SB3PolicyExpert(paths.final_model, vecnormalize=vecnormalize_for_model(paths.final_model), env=env)
+    n_maps = env.unwrapped.n_maps if args.episodes is None else args.episodes
+    seed = int(saved.get("seed") or 0) + TEST_SEED_OFFSET
+    agent_types = env_agent_types(env_name, list(env.possible_agents), saved.get("agent_types"))
+    reward_model = run_reward_model(paths, paths.final_model, env, agent_types)
+    decomposition = hp.split_edrd(paths.read_config())[0]
+    endings: List[Dict[str, object]] = []
+    for k in range(n_maps):
+        episode = run_episode(env, expert, seed + k, {"map_index": k % env.unwrapped.n_maps})
+        endings.append(ending(env, episode, reward_model, decomposition))
+
+    print(f"{root}: final model, {n_maps} episodes, map k of the {args.pool!r} pool in episode k, env kwargs {kwargs}")
+    print(f"goals of agents 0..{len(env.possible_agents) - 1}: {env.unwrapped.goals.tolist()}\n")
+    print("| ending | episodes | agents on goal before (mean) | an agent left its goal | mean goal distance before "
+          "| crashing agent: episodes | D crasher / teammates | crasher's share of the step's reward |")
+    print("|---|---|---|---|---|---|---|---|")
+    for outcome, count in sorted(Counter(e["outcome"] for e in endings).items(), key=lambda kv: -kv[1]):
+        group = [e for e in endings if e["outcome"] == outcome]
+        on_goal = f"{np.mean([e['on_goal'] for e in group]):.2f}" if "on_goal" in group[0] else "–"
+        left = f"{sum(bool(e['left_goal']) for e in group)}" if "left_goal" in group[0] else "–"
+        dist = f"{np.mean([e['goal_distance'] for e in group]):.1f}" if "goal_distance" in group[0] else "–"
+        scored = [e for e in group if "crasher_d" in e]
+        d = (f"{np.mean([e['crasher_d'] for e in scored]):.2f} / {np.mean([e['others_d'] for e in scored]):.2f}"
+             if scored else "–")
+        share = f"{np.mean([e['crasher_share'] for e in scored]):.2f}" if scored else "–"
+        who = Counter(e.get("crasher") for e in group if e.get("crasher") is not None)
+        agents = ", ".join(f"{i}: {n}" for i, n in sorted(who.items())) or "–"
+        print(f"| {outcome} | {count} | {on_goal} | {left} | {dist} | {agents} | {d} | {share} |")
+
+
+if __name__ == "__main__":
+    main()
