@@ -106,6 +106,15 @@ def fake_run(bench, cell, final, curve):
     bm.write_state(bench, cell, "done")
 
 
+def test_a_cell_done_in_a_later_sitting_keeps_no_earlier_error(tmp_path):
+    bench, cell = str(tmp_path / "bench"), bm.Cell("spread", "ppo", "edrd", bm.Variant(), 0)
+    os.makedirs(os.path.join(bench, cell.name))
+    bm.write_state(bench, cell, "interrupted", error="train stopped on a signal")
+    bm.write_state(bench, cell, "done", wall_time_s=3.0)
+    state = yaml.safe_load(open(os.path.join(bench, cell.name, bm.CELL_STATE)))
+    assert state["status"] == "done" and "error" not in state and state["wall_time_s"] == 3.0
+
+
 def test_report_statistics_on_a_fixture(tmp_path):
     bench = str(tmp_path / "bench")
     for seed in range(3):

@@ -36,3 +36,19 @@ def test_value_errors_prints_one_row_per_part_of_training(tmp_path):
                      "-params", "n_envs:2", "n_steps:32", "batch_size:96", "n_epochs:1", "n_demos:50")
     rows = [line for line in out.splitlines() if re.match(r"\| [0-9]+/[0-9]+ \|", line)]
     assert len(rows) == 8  # 8 rollouts of 192 steps, fewer than 10 parts
+
+
+def test_formation_endings_accounts_for_every_episode(tmp_path):
+    from edrd_sb3 import train
+
+    train.main(["--algo", "ppo", "--env", "formation-32-0.15", "--reward", "edrd", "-n", "64", "-f", str(tmp_path),
+                "--verbose", "0", "--eval-freq", "0", "--final-eval-episodes", "0", "--env-kwargs", "n_maps:3",
+                "-params", "n_envs:1", "n_steps:32", "batch_size:32", "n_epochs:1", "n_demos:16"])
+    out = run_script("formation_endings.py", str(tmp_path), "--pool", "train")
+    assert "3 episodes, map k of the 'train' pool" in out
+    rows = [line.split("|") for line in out.splitlines() if re.match(r"\| (goal|collision: \w+|time limit) \|", line)]
+    assert sum(int(row[2]) for row in rows) == 3
+    for row in rows:  # a crash into the border or an obstacle is scored by the run's discriminator
+        if row[1].strip() in ("collision: border", "collision: obstacle"):
+            d_crasher, d_others = (float(x) for x in row[7].split("/"))
+            assert 0 <= d_crasher <= 1 and 0 <= d_others <= 1 and 0 <= float(row[8]) <= 1

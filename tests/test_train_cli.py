@@ -100,6 +100,9 @@ def test_interrupt_then_resume_reaches_the_same_budget_with_the_saved_discrimina
     second = train.main(["-i", paths.root, "-f", str(tmp_path), "--verbose", "0", "--final-eval-episodes", "0", "--eval-freq", "0"])
     assert second["num_timesteps"] == 4 * ROLLOUT  # what the uninterrupted run reaches
     assert second["run_folder"].endswith("spread_2")
+    # the cost of the run is both sittings (benchmark reports and CPU-hours read wall_time_s)
+    assert second["wall_time_s"] == pytest.approx(first["wall_time_s"] + second["sitting_wall_time_s"], abs=0.11)
+    assert second["sitting_wall_time_s"] < second["wall_time_s"]
     assert all(th.equal(seen["networks"][k], saved[k]) for k in saved)
     from edrd_sb3.sb3.policies import load_vecnormalize
 

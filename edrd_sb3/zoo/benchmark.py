@@ -410,6 +410,8 @@ def write_state(bench: str, cell: Cell, status: str, **fields: Any) -> None:
     path = os.path.join(bench, cell.name, CELL_STATE)
     state = read_yaml(path)
     state.update(cell.to_dict(), status=status, updated=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **fields)
+    if status == "done":
+        state.pop("error", None)  # an earlier sitting's interruption or failure is no longer the cell's state
     if status == "running":
         state["attempts"] = int(state.get("attempts", 0)) + 1
     atomic_write_text(path, hp.dump_yaml(state))

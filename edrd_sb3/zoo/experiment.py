@@ -43,7 +43,7 @@ from edrd_sb3.sb3.team_evaluation import (
 from edrd_sb3.sb3.vec_env import TeamVecMonitor, find_wrapper, make_vec_env
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.zoo.errors import ConfigurationError, explained
-from edrd_sb3.zoo.runs import DEFAULT_LOG_FOLDER, RunPaths, new_run, run_log_folder, vecnormalize_for_model
+from edrd_sb3.zoo.runs import DEFAULT_LOG_FOLDER, RunPaths, new_run, read_run_yaml, run_log_folder, vecnormalize_for_model
 from edrd_sb3.zoo.snapshots import (
     ResumePoint,
     SnapshotCallback,
@@ -441,7 +441,9 @@ class ExperimentManager:
             "reward": self.hyperparams["edrd"]["mode"],
             "num_timesteps": int(model.num_timesteps),
             "n_timesteps": self.n_timesteps,
-            "wall_time_s": round(self.wall_time, 1),
+            # every sitting of the run so far (a resumed run adds the time of the run it continues)
+            "wall_time_s": round(self.wall_time + self.earlier_wall_time(), 1),
+            "sitting_wall_time_s": round(self.wall_time, 1),
             "timesteps_per_s": round((model.num_timesteps - self.done_before) / max(self.wall_time, 1e-9), 1),
             "interrupted": self.interrupted,
             "best_mean_team_return": (
@@ -487,6 +489,16 @@ class ExperimentManager:
         }
         atomic_write_text(paths.summary, hp.dump_yaml(record))
         return summary
+
+    def earlier_wall_time(self) -> float:
+        """Wall time of the sittings before this one (0 for a fresh run): the continued run's ``wall_time_s``."""
+        if self.resume is None:
+            return 0.0
+        try:
+            earlier = read_run_yaml(self.resume.run.summary).get("wall_time_s")
+        except (OSError, ValueError):
+            earlier = None
+        return float(earlier or 0.0)
 
     def _evaluate_final(self, env_kwargs: Dict[str, Any]) -> Dict[str, np.ndarray]:
         """The final model on the final evaluation's episodes of the env built with ``env_kwargs``."""
