@@ -1,7 +1,7 @@
 """
 How a trained formation team's episodes end: at the goal, in a collision (by kind), or at the time limit.
 
-Plays a run's final model on every map of a pool once (as train's final evaluation does) and, for the
+Plays a run's final model (or a checkpoint) on every map of a pool once (as train's final evaluation does) and, for the
 episodes that end in a collision, says what collided (``border``, ``obstacle``, ``vertex``: two agents
 move into one cell, ``swap``: two agents trade cells), how many agents stood on their goal cells just
 before, whether one of those stepped off its goal in the colliding move, and the agents' mean BFS
@@ -85,6 +85,8 @@ def main() -> None:
     parser.add_argument("run", help="a run folder (or a benchmark cell holding one)")
     parser.add_argument("--pool", choices=("eval", "train"), default="eval", help="held-out or training maps")
     parser.add_argument("-n", "--episodes", type=int, default=None, help="default: every map of the pool once")
+    parser.add_argument("--checkpoint", type=int, default=None, metavar="N",
+                        help="score rl_model_N_steps.zip (with its own discriminator and statistics) instead of the final model")
     args = parser.parse_args()
 
     found = finished_run_folders(args.run)
@@ -96,18 +98,19 @@ def main() -> None:
     paths = RunPaths(root, env_name)
     kwargs = {**evaluation_env_kwargs(env_name, run_env_kwargs(paths)), "map_pool": args.pool}
     env = LastMove(make_parallel_env(env_name, kwargs))
-    expert = SB3PolicyExpert(paths.final_model, vecnormalize=vecnormalize_for_model(paths.final_model), env=env)
+    model_path = paths.final_model if args.checkpoint is None else paths.checkpoint(args.checkpoint)
+    expert = SB3PolicyExpert(model_path, vecnormalize=vecnormalize_for_model(model_path), env=env)
     n_maps = env.unwrapped.n_maps if args.episodes is None else args.episodes
     seed = int(saved.get("seed") or 0) + TEST_SEED_OFFSET
     agent_types = env_agent_types(env_name, list(env.possible_agents), saved.get("agent_types"))
-    reward_model = run_reward_model(paths, paths.final_model, env, agent_types)
+    reward_model = run_reward_model(paths, model_path, env, agent_types)
     decomposition = hp.split_edrd(paths.read_config())[0]
     endings: List[Dict[str, object]] = []
     for k in range(n_maps):
         episode = run_episode(env, expert, seed + k, {"map_index": k % env.unwrapped.n_maps})
         endings.append(ending(env, episode, reward_model, decomposition))
 
-    print(f"{root}: final model, {n_maps} episodes, map k of the {args.pool!r} pool in episode k, env kwargs {kwargs}")
+    print(f"{model_path}: {n_maps} episodes, map k of the {args.pool!r} pool in episode k, env kwargs {kwargs}")
     print(f"goals of agents 0..{len(env.possible_agents) - 1}: {env.unwrapped.goals.tolist()}\n")
     print("| ending | episodes | agents on goal before (mean) | an agent left its goal | mean goal distance before "
           "| crashing agent: episodes | D crasher / teammates | crasher's share of the step's reward |")
