@@ -6,6 +6,7 @@
 # demonstrations instead of Table 1's one (640 steps instead of 64). gp100 was the first to reach goals (22 %, seed 0),
 # so two more push on it: a 30x penalty, and the 10x penalty stacked with label smoothing. mix50 leaves D alone and
 # mixes half uniform shares into its shares (edrd.uniform_mix, not in the paper): between EDRD and uniform shares.
+# demos640_park: demos640 where an agent on its goal stays there.
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_uncertain_d.yml --seeds 0 -o bench/formation_uncertain_d --jobs 2
 #   python -m edrd_sb3.benchmark report bench/formation_uncertain_d benchmarks/results/formation_collisions --curve-metric success
 envs: [formation-32-0.15]
@@ -28,3 +29,7 @@ variants:
     args: [-params, "edrd.grad_penalty:100.0", "edrd.label_smoothing:0.25"]
   - name: mix50
     args: [-params, "edrd.uniform_mix:0.5"]
+  # demos640 seed 1 at 1M: 55 of 100 held-out episodes end with agent 2 stepping off the map from its goal cell
+  # (benchmarks/formation_endings.py); with park_on_goal an arrived agent stays put (the MAPF reading, docs/formation.md)
+  - name: demos640_park
+    args: [-params, "n_demos:640", --env-kwargs, "park_on_goal:True"]
