@@ -5,6 +5,7 @@ envs:
 rewards:
 - team
 seeds:
+- 0
 - 2
 train_args:
 - --verbose

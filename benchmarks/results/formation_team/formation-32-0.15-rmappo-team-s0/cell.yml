@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 56.10999999999999
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_team/formation-32-0.15-rmappo-team-s0/rmappo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-18T05:47:10Z'
+variant: default
+variant_args: []
+wall_time_s: 2464.4
