@@ -115,6 +115,21 @@ def test_a_cell_done_in_a_later_sitting_keeps_no_earlier_error(tmp_path):
     assert state["status"] == "done" and "error" not in state and state["wall_time_s"] == 3.0
 
 
+def test_report_says_when_final_evaluations_mix_map_protocols(tmp_path):
+    bench = str(tmp_path / "bench")
+    cells = [bm.Cell("formation-32-0.15", "rmappo", "team", bm.Variant(), seed) for seed in range(2)]
+    for cell in cells:
+        fake_run(bench, cell, 50.0, 40.0)
+    newer = RunPaths(os.path.join(bench, cells[1].name, "rmappo", "formation-32-0.15_1"), "formation-32-0.15")
+    summary = yaml.safe_load(open(newer.summary))
+    summary["final_eval_maps"] = "each"
+    summary["final_metrics"]["train_maps_success"] = {"mean": 0.8, "std": 0.4}
+    open(newer.summary, "w").write(yaml.safe_dump(summary))
+    markdown = report.write_report(bench, reps=200, plots=False)["markdown"]
+    assert "mix protocols (maps drawn at random from the pool: team s0; every map of the pool once: team s1)" in markdown
+    assert "| 0.8 ± 0 (1 of 2 runs) |" in markdown
+
+
 def test_report_statistics_on_a_fixture(tmp_path):
     bench = str(tmp_path / "bench")
     for seed in range(3):

@@ -73,6 +73,7 @@ def find_runs(bench: str) -> List[Run]:
             "timesteps_per_s": summary.get("timesteps_per_s"),
             "commit": summary.get("commit"),
             "run_folder": os.path.relpath(folder, bench),
+            "final_eval_maps": summary.get("final_eval_maps"),
         }
         for name, stats in sorted((summary.get("final_metrics") or {}).items()):
             row[f"final_mean_{name}"] = stats.get("mean")
@@ -251,8 +252,28 @@ def markdown_tables(
             lines.append(f"| {method} | {s['n']} ({seeds}) | {_ci(s['mean'], s['mean_ci'])} | "
                          f"{_ci(s['iqm'], s['iqm_ci'])} | {poi} |{curve} {wall:.0f} s |")
         lines.append("")
+        lines += protocol_note(methods)
         lines += metric_table(methods, (reference_values or {}).get("values", {}).get(env), (reference_values or {}).get("source"))
     return "\n".join(lines)
+
+
+PROTOCOLS = {"each": "every map of the pool once", "drawn": "maps drawn at random from the pool"}
+
+
+def protocol_note(methods: Mapping[str, Sequence["Run"]]) -> List[str]:
+    """A line saying which final evaluations played every map once and which drew maps, when a table mixes them
+    (map-pool envs; runs trained before the protocol was recorded count as drawn)."""
+    runs = [r for rs in methods.values() for r in rs]
+    if not any(r.row.get("final_eval_maps") for r in runs):
+        return []
+    by_protocol: Dict[str, List[str]] = {}
+    for method, rs in methods.items():
+        for r in rs:
+            by_protocol.setdefault(r.row.get("final_eval_maps") or "drawn", []).append(f"{method} s{r.row['seed']}")
+    if len(by_protocol) == 1:
+        return [f"Final evaluations: {PROTOCOLS.get(next(iter(by_protocol)), next(iter(by_protocol)))}.", ""]
+    parts = "; ".join(f"{PROTOCOLS.get(name, name)}: {', '.join(cells)}" for name, cells in sorted(by_protocol.items()))
+    return [f"Final evaluations mix protocols ({parts}): compare their rows with care.", ""]
 
 
 def metric_table(
@@ -274,7 +295,8 @@ def metric_table(
         cells = []
         for name in columns:
             values = np.array([r.row.get(f"final_mean_{name}") for r in rs if r.row.get(f"final_mean_{name}") is not None], float)
-            cells.append(f"{values.mean():.3g} ± {values.std():.2g}" if len(values) else "–")
+            partial = f" ({len(values)} of {len(rs)} runs)" if 0 < len(values) < len(rs) else ""
+            cells.append(f"{values.mean():.3g} ± {values.std():.2g}{partial}" if len(values) else "–")
         lines.append(f"| {method} | " + " | ".join(cells) + " |")
     for method, metrics in (reference or {}).items():
         lines.append(f"| {method} ({source}) | " + " | ".join(f"{metrics[n]:.3g}" if n in metrics else "–" for n in columns) + " |")
