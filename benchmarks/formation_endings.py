@@ -84,7 +84,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", help="a run folder (or a benchmark cell holding one)")
     parser.add_argument("--pool", choices=("eval", "train"), default="eval", help="held-out or training maps")
-    parser.add_argument("-n", "--episodes", type=int, default=None, help="default: every map of the pool once")
+    parser.add_argument("-n", "--episodes", type=int, default=None,
+                        help="default: every map of the pool once, at most the first 100 (as train's final evaluation)")
     parser.add_argument("--checkpoint", type=int, default=None, metavar="N",
                         help="score rl_model_N_steps.zip (with its own discriminator and statistics) instead of the final model")
     args = parser.parse_args()
@@ -100,7 +101,7 @@ def main() -> None:
     env = LastMove(make_parallel_env(env_name, kwargs))
     model_path = paths.final_model if args.checkpoint is None else paths.checkpoint(args.checkpoint)
     expert = SB3PolicyExpert(model_path, vecnormalize=vecnormalize_for_model(model_path), env=env)
-    n_maps = env.unwrapped.n_maps if args.episodes is None else args.episodes
+    n_maps = min(env.unwrapped.n_maps, 100) if args.episodes is None else args.episodes
     seed = int(saved.get("seed") or 0) + TEST_SEED_OFFSET
     agent_types = env_agent_types(env_name, list(env.possible_agents), saved.get("agent_types"))
     reward_model = run_reward_model(paths, model_path, env, agent_types)

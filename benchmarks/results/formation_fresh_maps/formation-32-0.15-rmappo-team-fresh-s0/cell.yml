@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 48.94000000000001
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_fresh_maps/formation-32-0.15-rmappo-team-fresh-s0/rmappo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-18T06:05:32Z'
+variant: fresh
+variant_args: []
+wall_time_s: 1797.7
