@@ -4,7 +4,8 @@ How a trained formation team's episodes end: at the goal, in a collision (by kin
 Plays a run's final model (or a checkpoint) on every map of a pool once (as train's final evaluation does) and, for the
 episodes that end in a collision, says what collided (``border``, ``obstacle``, ``vertex``: two agents
 move into one cell, ``swap``: two agents trade cells), how many agents stood on their goal cells just
-before, whether one of those stepped off its goal in the colliding move, and the agents' mean BFS
+before, whether one of those chose to step off its goal in the colliding move (the policy's action, which
+``park_on_goal:True`` replaces by "stay"), and the agents' mean BFS
 distance to their goals then. It tells a team that crashes on the way from one that crashes on arrival
 (where ``park_on_goal:True``, an arrived agent stays put, would remove the crash). For an EDRD run it
 also scores the crashing step with the run's discriminator: the D of the agent that hit the border or

@@ -43,3 +43,9 @@ variants:
   - -params
   - edrd.uniform_mix:0.5
   name: mix50
+- args:
+  - -params
+  - n_demos:640
+  - --env-kwargs
+  - park_on_goal:True
+  name: demos640_park
