@@ -29,9 +29,9 @@ from edrd_sb3.envs.registry import env_agent_types, evaluation_env_kwargs, make_
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 from edrd_sb3.sb3.team_evaluation import TEST_SEED_OFFSET
 from edrd_sb3.zoo import hyperparams as hp
-from edrd_sb3.zoo.benchmark import finished_run_folders
 from edrd_sb3.zoo.gif import run_reward_model
 from edrd_sb3.zoo.runs import RunPaths, run_env_kwargs, vecnormalize_for_model
+from share_returns import find_run_folder  # benchmarks/: the one finished run folder under a path
 
 
 class LastMove(BaseParallelWrapper):
@@ -91,10 +91,7 @@ def main() -> None:
                         help="score rl_model_N_steps.zip (with its own discriminator and statistics) instead of the final model")
     args = parser.parse_args()
 
-    found = finished_run_folders(args.run)
-    if len(found) != 1:
-        raise SystemExit(f"Expected one finished run folder under {args.run}, found {len(found)}: {found}")
-    root = found[0]
+    root = find_run_folder(args.run)
     saved = RunPaths(root, "").read_args()
     env_name = saved["env"]
     paths = RunPaths(root, env_name)

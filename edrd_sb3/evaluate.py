@@ -157,16 +157,16 @@ def main(argv: Optional[Sequence[str]] = None, out: TextIO = sys.stdout) -> Dict
     deterministic = not args.stochastic
     if args.seed is None:
         args.seed = int(saved.get("seed") or 0) + TEST_SEED_OFFSET
+    each_map = args.maps == "each" and bool(map_pool_size(env, env_kwargs))  # looked up once, for the run and its title
     results = evaluate_team_policy(
         model, env, n_episodes=args.n_episodes, env_kwargs=env_kwargs, seed=args.seed,
-        deterministic=deterministic, vecnormalize=vecnormalize,
-        each_map="auto" if args.maps == "each" else False,
+        deterministic=deterministic, vecnormalize=vecnormalize, each_map=each_map,
     )
     title = (
         f"{args.algo} on {env}: {model_path}"
         f"{' (+ ' + os.path.basename(vecnormalize) + ')' if vecnormalize else ''}, {args.n_episodes} "
         f"{'deterministic' if deterministic else 'stochastic'} episodes, seeds {args.seed}..{args.seed + args.n_episodes - 1}"
-        f"{', env kwargs ' + str(env_kwargs) if env_kwargs else ''}{', map k % n_maps in episode k' if args.maps == 'each' and map_pool_size(env, env_kwargs) else ''}"
+        f"{', env kwargs ' + str(env_kwargs) if env_kwargs else ''}{', map k % n_maps in episode k' if each_map else ''}"
     )
     print(format_table(results, title), file=out)
     if args.gif is not None:
