@@ -130,6 +130,28 @@ def test_report_says_when_final_evaluations_mix_map_protocols(tmp_path):
     assert "| 0.8 ± 0 (1 of 2 runs) |" in markdown
 
 
+def test_report_statistics_over_an_env_metric(tmp_path):
+    """--score success: formation and SMAX claims are about success / win rates, not returns."""
+    bench = str(tmp_path / "bench")
+    for seed, (edrd, team) in enumerate([(0.2, 0.6), (0.4, 0.5), (0.3, 0.7)]):
+        for reward, success in (("edrd", edrd), ("team", team)):
+            cell = bm.Cell("formation-32-0.15", "rmappo", reward, bm.Variant(), seed)
+            fake_run(bench, cell, 50.0, 40.0)
+            paths = RunPaths(os.path.join(bench, cell.name, "rmappo", "formation-32-0.15_1"), "formation-32-0.15")
+            summary = yaml.safe_load(open(paths.summary))
+            if not (reward == "team" and seed == 2):  # an older run without the metric
+                summary["final_metrics"]["success"] = {"mean": success, "std": 0.5}
+            open(paths.summary, "w").write(yaml.safe_dump(summary))
+    markdown = report.write_report(bench, reps=200, plots=False, score="success")["markdown"]
+    assert "Score: success" in markdown and "Without success, left out of the statistics: team s2." in markdown
+    assert "| edrd | 3 (0,1,2) | 0.30 [0.20, 0.40] |" in markdown
+    assert "| team | 2 (0,1) | 0.55 [0.50, 0.60] |" in markdown and "| 0.00 [0.00, 0.00] |" in markdown
+    # the learning-curve column follows the score: these runs have no success curve, so it is left out
+    assert "learning-curve mean" not in markdown
+    with pytest.raises(ValueError, match="No run has the score 'sucess'; these runs have: collisions, success"):
+        report.write_report(bench, reps=200, plots=False, score="sucess")
+
+
 def test_report_statistics_on_a_fixture(tmp_path):
     bench = str(tmp_path / "bench")
     for seed in range(3):
