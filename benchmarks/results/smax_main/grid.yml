@@ -7,8 +7,10 @@ exclude:
   reward: edrd
 rewards:
 - edrd
+- team
 seeds:
 - 0
+- 1
 train_args:
 - --verbose
 - '0'

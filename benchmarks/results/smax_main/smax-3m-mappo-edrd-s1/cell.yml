@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-3m
+executor: local
+final_mean_team_return: 1.668750083539635
+n_demos: null
+reward: edrd
+run_folder: /work/bench/smax_main/smax-3m-mappo-edrd-s1/mappo/smax-3m_1
+seed: 1
+status: done
+updated: '2026-12-18T08:47:59Z'
+variant: default
+variant_args: []
+wall_time_s: 3550.1
