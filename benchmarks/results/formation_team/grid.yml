@@ -5,8 +5,9 @@ envs:
 rewards:
 - team
 seeds:
-- 0
 - 2
+- 0
+- 1
 train_args:
 - --verbose
 - '0'

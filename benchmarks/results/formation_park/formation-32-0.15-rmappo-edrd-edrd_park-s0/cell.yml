@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 38.97666666666667
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_park/formation-32-0.15-rmappo-edrd-edrd_park-s0/rmappo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-18T09:21:36Z'
+variant: edrd_park
+variant_args: []
+wall_time_s: 1976.9

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 53.38666666666667
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_park/formation-32-0.15-rmappo-team-team_park-s0/rmappo/formation-32-0.15_1
+seed: 0
+status: done
+updated: '2026-12-18T07:48:19Z'
+variant: team_park
+variant_args: []
+wall_time_s: 1449.5

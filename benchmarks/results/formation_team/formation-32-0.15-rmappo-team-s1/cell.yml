@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 53.03
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_team/formation-32-0.15-rmappo-team-s1/rmappo/formation-32-0.15_1
+seed: 1
+status: done
+updated: '2026-12-18T09:42:41Z'
+variant: default
+variant_args: []
+wall_time_s: 1357.2
