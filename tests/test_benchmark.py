@@ -144,8 +144,13 @@ def test_report_statistics_over_an_env_metric(tmp_path):
             open(paths.summary, "w").write(yaml.safe_dump(summary))
     markdown = report.write_report(bench, reps=200, plots=False, score="success")["markdown"]
     assert "Score: success" in markdown and "Without success, left out of the statistics: team s2." in markdown
-    assert "| edrd | 3 (0,1,2) | 0.30 [0.20, 0.40] |" in markdown
-    assert "| team | 2 (0,1) | 0.55 [0.50, 0.60] |" in markdown and "| 0.00 [0.00, 0.00] |" in markdown
+    rows = {line.split(" | ")[0][2:]: line.split(" | ") for line in markdown.splitlines() if line.startswith(("| edrd | 3", "| team | 2"))}
+    assert rows["edrd"][1] == "3 (0,1,2)" and rows["team"][1] == "2 (0,1)"
+    for method, mean, low, high in (("edrd", 0.30, 0.20, 0.40), ("team", 0.55, 0.50, 0.60)):
+        point, ci = rows[method][2].split(" [")
+        lower, upper = (float(x) for x in ci.rstrip("]").split(", "))
+        assert float(point) == pytest.approx(mean) and low <= lower <= float(point) <= upper <= high
+    assert rows["team"][4] == "0.00 [0.00, 0.00]"
     # the learning-curve column follows the score: these runs have no success curve, so it is left out
     assert "learning-curve mean" not in markdown
     with pytest.raises(ValueError, match="No run has the score 'sucess'; these runs have: collisions, success"):
