@@ -157,6 +157,15 @@ def test_report_statistics_over_an_env_metric(tmp_path):
         report.write_report(bench, reps=200, plots=False, score="sucess")
 
 
+def test_report_confidence_intervals_do_not_depend_on_numpys_global_seed():
+    scores = {"a": np.array([0.2, 0.4, 0.3]).reshape(-1, 1)}
+    intervals = []
+    for global_seed in (0, 1):
+        np.random.seed(global_seed)
+        intervals.append(report._interval_estimates(scores, lambda m: np.array([np.mean(m)]), 200)[1]["a"])
+    np.testing.assert_array_equal(intervals[0], intervals[1])
+
+
 def test_report_statistics_on_a_fixture(tmp_path):
     bench = str(tmp_path / "bench")
     for seed in range(3):

@@ -158,9 +158,16 @@ def paired_references(methods: Sequence[str]) -> Dict[str, str]:
 def _interval_estimates(scores: Dict[str, Any], func: Any, reps: int, seed: int = 0) -> Tuple[Dict[str, Any], Dict[str, Any]]:
     """``rliable.library.get_interval_estimates`` (stratified bootstrap, 95% percentile CIs), seeded."""
     library = require("rliable.library", "benchmark")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", FutureWarning)  # arch: random_state is deprecated (rliable passes it)
-        return library.get_interval_estimates(scores, func, reps=reps, random_state=np.random.RandomState(seed))
+    # the bootstrap also draws from numpy's global generator (measured: the CIs changed with np.random.seed
+    # although random_state was passed), so it is seeded here and restored after, for reports that reproduce
+    global_state = np.random.get_state()
+    np.random.seed(seed)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", FutureWarning)  # arch: random_state is deprecated (rliable passes it)
+            return library.get_interval_estimates(scores, func, reps=reps, random_state=np.random.RandomState(seed))
+    finally:
+        np.random.set_state(global_state)
 
 
 def method_statistics(
