@@ -16,6 +16,7 @@ an obstacle against its teammates', and the share of the collision step's team r
 """
 
 import argparse
+import os
 from collections import Counter
 from typing import Any, Dict, List, Optional
 
@@ -98,6 +99,9 @@ def main() -> None:
     kwargs = {**evaluation_env_kwargs(env_name, run_env_kwargs(paths)), "map_pool": args.pool}
     env = LastMove(make_parallel_env(env_name, kwargs))
     model_path = paths.final_model if args.checkpoint is None else paths.checkpoint(args.checkpoint)
+    if not os.path.isfile(model_path):
+        raise SystemExit(f"No model at {model_path}: `benchmark archive` keeps no models or statistics, so point this "
+                         "at the bench folder the run was trained in (benchmark run -o ...).")
     expert = SB3PolicyExpert(model_path, vecnormalize=vecnormalize_for_model(model_path), env=env)
     n_maps = min(env.unwrapped.n_maps, 100) if args.episodes is None else args.episodes
     seed = int(saved.get("seed") or 0) + TEST_SEED_OFFSET

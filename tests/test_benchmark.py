@@ -155,6 +155,12 @@ def test_report_statistics_over_an_env_metric(tmp_path):
     assert "learning-curve mean" not in markdown
     with pytest.raises(ValueError, match="No run has the score 'sucess'; these runs have: collisions, success"):
         report.write_report(bench, reps=200, plots=False, score="sucess")
+    # a group where no run has the score: named, with no empty statistics table
+    fake_run(bench, bm.Cell("formation-64-0.15", "rmappo", "team", bm.Variant(), 0), 50.0, 40.0)
+    markdown = report.write_report(bench, reps=200, plots=False, score="success")["markdown"]
+    group = markdown.split("### formation-64-0.15")[1]
+    assert "Without success, left out of the statistics: team s0." in group and "| method | seeds |" not in group
+    assert markdown.count("| method | seeds |") == 1
 
 
 def test_report_confidence_intervals_do_not_depend_on_numpys_global_seed():

@@ -277,28 +277,34 @@ def markdown_tables(
         missing = [f"{m} s{r.row['seed']}" for m, rs in all_methods.items() for r in rs if r.row.get(score_key) is None]
         if missing:
             lines += [f"Without {score}, left out of the statistics: {', '.join(missing)}.", ""]
-        reference = reference_method(list(methods))
-        references = paired_references(list(methods))
-        scores = {m: np.array([r.row[score_key] for r in rs]) for m, rs in methods.items()}
-        stats = method_statistics(scores, references, reps=reps) if methods else {}
-        versus = f"P({reference} > X) [95% CI]" if reference else "P(EDRD > X)"
-        speed = curve_means(methods, curve_key)
-        lines += [f"| method | seeds | mean [95% CI] | IQM [95% CI] | {versus} |{' learning-curve mean |' if speed else ''} wall per run |",
-                  "|---|---|---|---|---|" + ("---|" if speed else "") + "---|"]
-        for method, rs in methods.items():
-            s = stats[method]
-            poi = _ci(s["poi"], s["poi_ci"]) if "poi" in s else "–"
-            if "poi" in s and references[method] != reference:
-                poi += f" vs {references[method]}"
-            wall = np.mean([float(r.row["wall_time_s"] or np.nan) for r in rs])
-            seeds = ",".join(str(r.row["seed"]) for r in rs)
-            curve = f" {speed[method].mean():.2f} ± {speed[method].std():.2f} |" if speed else ""
-            lines.append(f"| {method} | {s['n']} ({seeds}) | {_ci(s['mean'], s['mean_ci'])} | "
-                         f"{_ci(s['iqm'], s['iqm_ci'])} | {poi} |{curve} {wall:.0f} s |")
-        lines.append("")
+        if methods:  # a group where no run has the score keeps its "left out" line and metric table
+            lines += _statistics_table(methods, score_key, curve_key, reps)
         lines += protocol_note(all_methods)
         lines += metric_table(all_methods, (reference_values or {}).get("values", {}).get(env), (reference_values or {}).get("source"))
     return "\n".join(lines)
+
+
+def _statistics_table(methods: Mapping[str, Sequence[Run]], score_key: str, curve_key: str, reps: int) -> List[str]:
+    """The mean / IQM / P(EDRD > X) table of one (env, algo) group, one row per method."""
+    reference = reference_method(list(methods))
+    references = paired_references(list(methods))
+    scores = {m: np.array([r.row[score_key] for r in rs]) for m, rs in methods.items()}
+    stats = method_statistics(scores, references, reps=reps)
+    versus = f"P({reference} > X) [95% CI]" if reference else "P(EDRD > X)"
+    speed = curve_means(methods, curve_key)
+    lines = [f"| method | seeds | mean [95% CI] | IQM [95% CI] | {versus} |{' learning-curve mean |' if speed else ''} wall per run |",
+             "|---|---|---|---|---|" + ("---|" if speed else "") + "---|"]
+    for method, rs in methods.items():
+        s = stats[method]
+        poi = _ci(s["poi"], s["poi_ci"]) if "poi" in s else "–"
+        if "poi" in s and references[method] != reference:
+            poi += f" vs {references[method]}"
+        wall = np.mean([float(r.row["wall_time_s"] or np.nan) for r in rs])
+        seeds = ",".join(str(r.row["seed"]) for r in rs)
+        curve = f" {speed[method].mean():.2f} ± {speed[method].std():.2f} |" if speed else ""
+        lines.append(f"| {method} | {s['n']} ({seeds}) | {_ci(s['mean'], s['mean_ci'])} | "
+                     f"{_ci(s['iqm'], s['iqm_ci'])} | {poi} |{curve} {wall:.0f} s |")
+    return lines + [""]
 
 
 PROTOCOLS = {"each": "every map of the pool once", "drawn": "maps drawn at random from the pool"}
