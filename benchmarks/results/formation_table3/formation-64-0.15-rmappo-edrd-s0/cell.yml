@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 60.33
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3/formation-64-0.15-rmappo-edrd-s0/rmappo/formation-64-0.15_1
+seed: 0
+status: done
+updated: '2026-12-18T11:11:41Z'
+variant: default
+variant_args: []
+wall_time_s: 3156.0

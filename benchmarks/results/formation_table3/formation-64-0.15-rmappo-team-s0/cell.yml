@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 98.30999999999996
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3/formation-64-0.15-rmappo-team-s0/rmappo/formation-64-0.15_1
+seed: 0
+status: done
+updated: '2026-12-18T11:10:58Z'
+variant: default
+variant_args: []
+wall_time_s: 3101.1
