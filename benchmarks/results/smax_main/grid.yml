@@ -11,6 +11,7 @@ rewards:
 seeds:
 - 0
 - 1
+- 2
 train_args:
 - --verbose
 - '0'

@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-3m
+executor: local
+final_mean_team_return: 1.8666667663492262
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-3m-mappo-team-s2/mappo/smax-3m_1
+seed: 2
+status: done
+updated: '2026-12-18T12:07:45Z'
+variant: default
+variant_args: []
+wall_time_s: 3333.2
