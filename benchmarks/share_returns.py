@@ -42,6 +42,11 @@ class StepRewards(BaseParallelWrapper):
 
 
 def outcome(metrics: Dict[str, float]) -> str:
+    """How the episode ended, from the env's episode metrics (formation: goal / collision; SMAX: won / lost)."""
+    if "win_rate" in metrics:
+        if metrics["win_rate"]:
+            return "won"
+        return "lost" if metrics.get("ally_units_alive", 1) == 0 else "time limit"
     if metrics.get("success"):
         return "goal"
     if metrics.get("collision"):
@@ -83,7 +88,8 @@ def main() -> None:
         episode = run_episode(recorder, expert, args.seed + k)
         episode["team_rewards"] = np.asarray(recorder.team_rewards)
         shares, scores = episode_shares(
-            reward_model, episode, bool(decomposition["sign_aware"]), float(decomposition["uniform_mix"])
+            reward_model, episode, bool(decomposition["sign_aware"]), float(decomposition["uniform_mix"]),
+            env.observation_space(env.possible_agents[0]),
         )
         team_r = episode["team_rewards"]
         order = np.argsort(-scores.mean(axis=0))  # rank 0: the most expert-like agent of the episode
@@ -99,7 +105,7 @@ def main() -> None:
     ranks = " | ".join(f"rank {i} share-return" for i in range(n))
     print(f"\n| outcome | episodes | steps | team return | team return / {n} | {ranks} | penalty share rank 0..{n - 1} |")
     print("|---|---|---|---|---|" + "---|" * n + "---|")
-    for name in ("goal", "collision", "time limit"):
+    for name in ("goal", "won", "collision", "lost", "time limit"):
         group = rows.get(name, [])
         if not group:
             continue

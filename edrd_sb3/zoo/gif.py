@@ -12,6 +12,7 @@ from edrd_sb3.core.decomposition import reward_shares
 from edrd_sb3.core.layout import TeamLayout
 from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.demonstrations import load_demonstrations
+from edrd_sb3.envs.action_mask import strip_action_mask, unmasked_space
 from edrd_sb3.envs.registry import make_parallel_env
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.zoo.runs import RunPaths
@@ -116,7 +117,8 @@ def edrd_overlay(
     if reward_model is None:
         return None
     wrapper_kwargs = hp.split_edrd(paths.read_config())[0]
-    return episode_shares(reward_model, episode, bool(wrapper_kwargs["sign_aware"]), float(wrapper_kwargs["uniform_mix"]))
+    return episode_shares(reward_model, episode, bool(wrapper_kwargs["sign_aware"]), float(wrapper_kwargs["uniform_mix"]),
+                          env.observation_space(env.possible_agents[0]))
 
 
 def run_reward_model(
@@ -136,7 +138,7 @@ def run_reward_model(
     layout = TeamLayout(tuple(names), len(names), tuple(agent_types or ()))
     first = names[0]
     reward_model = EDRDRewardModel.from_demonstrations(
-        load_demonstrations(paths.demonstrations), layout, env.observation_space(first), env.action_space(first),
+        load_demonstrations(paths.demonstrations), layout, unmasked_space(env.observation_space(first)), env.action_space(first),
         buffer_size=1, **model_kwargs,
     )
     reward_model.load(discriminator)
@@ -144,10 +146,17 @@ def run_reward_model(
 
 
 def episode_shares(
-    reward_model: EDRDRewardModel, episode: Dict[str, Any], sign_aware: bool, uniform_mix: float = 0.0
+    reward_model: EDRDRewardModel, episode: Dict[str, Any], sign_aware: bool, uniform_mix: float = 0.0,
+    observation_space: Optional[Any] = None,
 ) -> Tuple[np.ndarray, np.ndarray]:
-    """Shares alpha_i and scores D_i, each ``[T, n_agents]``, of a recorded episode (``obs``, ``actions``, ``team_rewards``)."""
-    scores = np.stack([reward_model.score(obs, actions) for obs, actions in zip(episode["obs"], episode["actions"])])
+    """
+    Shares alpha_i and scores D_i, each ``[T, n_agents]``, of a recorded episode (``obs``, ``actions``, ``team_rewards``).
+
+    :param observation_space: the env's per-agent observation space; an action mask it declares is cut off the
+        observations before scoring, as in training (the discriminator never sees masks)
+    """
+    observations = [strip_action_mask(obs, observation_space) for obs in episode["obs"]]
+    scores = np.stack([reward_model.score(obs, actions) for obs, actions in zip(observations, episode["actions"])])
     team_r = np.asarray(episode["team_rewards"], dtype=np.float64)
     shares = np.concatenate(
         [
