@@ -3,7 +3,7 @@ Who gets what under the reward decomposition: each agent's return of its own sha
 
 Plays a trained EDRD run's final model (held-out episodes, as ``evaluate`` does), scores every step
 with the run's discriminator and splits the team reward as training did. Per episode outcome (goal,
-collision, time limit) it prints the team's true return (the sum of the team rewards R; divided by
+collision, time limit; SMAX: won, lost, time limit) it prints the team's true return (the sum of the team rewards R; divided by
 n it is what a uniform split would pay each agent) and the share-returns of the agents ranked by
 how expert-like the discriminator finds them over the episode (mean D), plus the share of the collision penalty each rank carried. A rank
 whose share-return is negative while the team's is positive is paid to end the episode early, and a
