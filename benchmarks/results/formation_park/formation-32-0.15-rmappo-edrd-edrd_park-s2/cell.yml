@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 31.49
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_park/formation-32-0.15-rmappo-edrd-edrd_park-s2/rmappo/formation-32-0.15_1
+seed: 2
+status: done
+updated: '2026-12-18T12:30:31Z'
+variant: edrd_park
+variant_args: []
+wall_time_s: 1332.6
