@@ -209,7 +209,7 @@ def test_archive_keeps_the_table_and_merges_with_new_seeds(tmp_path, capsys):
     bench, later = str(tmp_path / "bench"), str(tmp_path / "later")
     for seed in range(2):
         fake_run(bench, bm.Cell("spread", "ppo", "edrd", bm.Variant(), seed), -20.0 - seed, -40.0)
-    open(os.path.join(bench, bm.GRID_FILE), "w").write("envs: [spread]\n")
+    open(os.path.join(bench, bm.GRID_FILE), "w").write("envs: [spread]\nseeds: [0, 1]\n")
     open(os.path.join(bench, "spread-ppo-edrd-s0", "ppo", "spread_1", "spread.zip"), "wb").write(b"model")
     archive = str(tmp_path / "archive")
     benchmark.main(["archive", bench, archive])
@@ -225,6 +225,11 @@ def test_archive_keeps_the_table_and_merges_with_new_seeds(tmp_path, capsys):
     assert report.write_report(archive, str(tmp_path / "out1"), reps=200, plots=False)["markdown"].count("| edrd | 2 (0,1)") == 1
     with pytest.raises(ValueError, match="in both"):
         report.write_report([archive, bench], str(tmp_path / "out2"), reps=200, plots=False)
+    # archiving the later seed into the same archive: its grid.yml then lists every archived seed
+    open(os.path.join(later, bm.GRID_FILE), "w").write("envs: [spread]\nseeds: [2]\n")
+    benchmark.main(["archive", later, archive])
+    assert yaml.safe_load(open(os.path.join(archive, bm.GRID_FILE)))["seeds"] == [0, 1, 2]
+    assert sorted(r.row["seed"] for r in report.write_report(archive, str(tmp_path / "out3"), reps=200, plots=False)["runs"]) == [0, 1, 2]
 
 
 def test_grid_file_and_errors(tmp_path, capsys, monkeypatch):

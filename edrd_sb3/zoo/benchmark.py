@@ -460,17 +460,26 @@ def save_grid(bench: str, grid: Grid) -> None:
     """
     path = os.path.join(bench, GRID_FILE)
     new = yaml.safe_load(hp.dump_yaml(grid.to_dict()))  # as it reads back (lists, not tuples)
-    old = read_yaml(path)
+    atomic_write_text(path, hp.dump_yaml(merged_grid_data(read_yaml(path), new)))
+
+
+def merged_grid_data(old: Optional[Mapping[str, Any]], new: Dict[str, Any]) -> Dict[str, Any]:
+    """
+    The grid file (as a mapping) that describes the cells of ``old`` and ``new``: their envs, algos, rewards,
+    seeds and variants joined when nothing else differs (see :func:`save_grid`), else ``new``.
+    """
     same_rest = old and {k: v for k, v in old.items() if k not in MERGED_AXES} == {
         k: v for k, v in new.items() if k not in MERGED_AXES
     }
     variants = _merged_variants(old.get("variants") or [], new.get("variants") or []) if same_rest else None
-    if variants is not None:
-        for axis in MERGED_AXES[:-1]:
-            seen = list(old.get(axis) or [])
-            new[axis] = seen + [value for value in new.get(axis) or [] if value not in seen]
-        new["variants"] = variants
-    atomic_write_text(path, hp.dump_yaml(new))
+    if variants is None:
+        return new
+    merged = dict(new)
+    for axis in MERGED_AXES[:-1]:
+        seen = list(old.get(axis) or [])
+        merged[axis] = seen + [value for value in new.get(axis) or [] if value not in seen]
+    merged["variants"] = variants
+    return merged
 
 
 def select_variants(grid_data: Dict[str, Any], names: Sequence[str], source: str) -> Dict[str, Any]:
@@ -515,8 +524,10 @@ def archive_benchmark(bench: str, dest: str) -> List[str]:
     runs = finished_run_folders(bench)
     if not runs:
         raise FileNotFoundError(f"No finished runs (summary.yml with interrupted: null) under {bench!r}.")
-    if os.path.isfile(os.path.join(bench, GRID_FILE)):
-        _copy_atomic(os.path.join(bench, GRID_FILE), os.path.join(dest, GRID_FILE))
+    if os.path.isfile(os.path.join(bench, GRID_FILE)):  # joined with an archive's grid of other seeds / variants
+        merged = merged_grid_data(read_yaml(os.path.join(dest, GRID_FILE)), read_yaml(os.path.join(bench, GRID_FILE)))
+        os.makedirs(dest, exist_ok=True)
+        atomic_write_text(os.path.join(dest, GRID_FILE), hp.dump_yaml(merged))
     archived = []
     for folder in runs:
         relative = os.path.relpath(folder, bench)
