@@ -52,3 +52,22 @@ def test_formation_endings_accounts_for_every_episode(tmp_path):
         if row[1].strip() in ("collision: border", "collision: obstacle"):
             d_crasher, d_others = (float(x) for x in row[7].split("/"))
             assert 0 <= d_crasher <= 1 and 0 <= d_others <= 1 and 0 <= float(row[8]) <= 1
+    # an archive keeps no models: the script says where to point it instead of failing on a missing file
+    from edrd_sb3.zoo.benchmark import archive_benchmark
+
+    archive_benchmark(str(tmp_path), str(tmp_path / "archive"))
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "formation_endings.py"), str(tmp_path / "archive")],
+                          env=ENV, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert proc.returncode != 0 and "`benchmark archive` keeps no models" in proc.stderr
+
+
+def test_share_returns_names_how_formation_and_smax_episodes_end(monkeypatch):
+    monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
+    from share_returns import outcome
+
+    assert outcome({"success": 1.0, "collision": 0.0}) == "goal"
+    assert outcome({"success": 0.0, "collision": 1.0}) == "collision"
+    assert outcome({"success": 0.0, "collision": 0.0}) == "time limit"
+    assert outcome({"win_rate": 1.0, "ally_units_alive": 2}) == "won"
+    assert outcome({"win_rate": 0.0, "ally_units_alive": 0}) == "lost"
+    assert outcome({"win_rate": 0.0, "ally_units_alive": 1}) == "time limit"

@@ -155,7 +155,7 @@ def episode_shares(
     :param observation_space: the env's per-agent observation space; an action mask it declares is cut off the
         observations before scoring, as in training (the discriminator never sees masks)
     """
-    observations = [strip_action_mask(obs, observation_space) for obs in episode["obs"]]
+    observations = strip_action_mask(episode["obs"], observation_space)  # [T, n_agents, dim], once for the episode
     scores = np.stack([reward_model.score(obs, actions) for obs, actions in zip(observations, episode["actions"])])
     team_r = np.asarray(episode["team_rewards"], dtype=np.float64)
     shares = np.concatenate(
