@@ -17,28 +17,15 @@ from collections import defaultdict
 from typing import Any, Dict, List
 
 import numpy as np
-from pettingzoo.utils.wrappers import BaseParallelWrapper
 
 from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.registry import env_agent_types, evaluation_env_kwargs, get_env_spec, make_parallel_env
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
+from edrd_sb3.sb3.team_evaluation import EpisodeRecorder
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.zoo.benchmark import finished_run_folders
 from edrd_sb3.zoo.gif import episode_shares, run_reward_model
 from edrd_sb3.zoo.runs import RunPaths, run_env_kwargs, vecnormalize_for_model
-
-
-class StepRewards(BaseParallelWrapper):
-    """Keeps the mean of the agents' rewards after every step (the team reward R)."""
-
-    def reset(self, seed=None, options=None):
-        self.team_rewards: List[float] = []
-        return self.env.reset(seed=seed, options=options)
-
-    def step(self, actions):
-        out = self.env.step(actions)
-        self.team_rewards.append(float(np.mean(list(out[1].values()))))
-        return out
 
 
 def outcome(metrics: Dict[str, float]) -> str:
@@ -74,7 +61,7 @@ def main() -> None:
     paths = RunPaths(root, saved["env"])
     env_name = saved["env"]
     env = make_parallel_env(env_name, evaluation_env_kwargs(env_name, run_env_kwargs(paths)))
-    recorder = StepRewards(env)
+    recorder = EpisodeRecorder(env)
     expert = SB3PolicyExpert(paths.final_model, vecnormalize=vecnormalize_for_model(paths.final_model), env=env)
     spec = get_env_spec(env_name)
     agent_types = env_agent_types(env_name, list(env.possible_agents), saved.get("agent_types"))
@@ -86,13 +73,16 @@ def main() -> None:
     rows: Dict[str, List[Dict[str, Any]]] = defaultdict(list)
     for k in range(args.episodes):
         episode = run_episode(recorder, expert, args.seed + k)
-        episode["team_rewards"] = np.asarray(recorder.team_rewards)
+        episode["team_rewards"] = recorder.team_rewards()
+        episode["active"] = recorder.active_flags()  # SMAX: dead units get share 0, as in training
         shares, scores = episode_shares(
             reward_model, episode, bool(decomposition["sign_aware"]), float(decomposition["uniform_mix"]),
             env.observation_space(env.possible_agents[0]),
         )
         team_r = episode["team_rewards"]
-        order = np.argsort(-scores.mean(axis=0))  # rank 0: the most expert-like agent of the episode
+        alive = np.ones(scores.shape, dtype=bool) if episode["active"] is None else episode["active"]
+        mean_d = np.where(alive, scores, 0.0).sum(axis=0) / np.maximum(alive.sum(axis=0), 1)
+        order = np.argsort(-mean_d)  # rank 0: the most expert-like agent of the episode (D while alive)
         share_returns = (shares * team_r[:, None]).sum(axis=0)[order]
         penalty = team_r < -1.5  # only a collision step (-10 + progress in [-1, 1]) is below -1
         penalty_share = shares[penalty][:, order].mean(axis=0) if penalty.any() else np.full(n, np.nan)
@@ -115,7 +105,8 @@ def main() -> None:
         pen = " / ".join(f"{m:.2f}" for m in np.nanmean(penalty, axis=0)) if np.isfinite(penalty).any() else "–"
         team = np.mean([r["team"] for r in group])
         print(f"| {name} | {len(group)} | {np.mean([r['length'] for r in group]):.1f} | {team:.2f} | {team / n:.2f} | {cells} | {pen} |")
-    print("\nRank 0 = the agent with the highest mean D of its episode (most expert-like). Share-returns sum to the team return.")
+    print("\nRank 0 = the agent with the highest mean D of its episode while alive (most expert-like). Share-returns sum to"
+          " the team return; an agent that died gets share 0 from then on, as in training.")
 
 
 if __name__ == "__main__":

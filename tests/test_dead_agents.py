@@ -90,3 +90,31 @@ def test_an_env_without_render_mode_is_accepted():
 
     venv, _ = make_vec_env(NoRenderMode, n_envs=1)
     assert venv.reset().shape == (3, 3)
+
+
+def test_the_share_tools_give_an_agent_that_died_no_share_and_split_r_among_the_living():
+    """evaluate --gif's overlay and benchmarks/share_returns.py replay an episode's shares: as in training, an agent
+    that died gets share 0 and R is the living agents' mean reward (SMAX units die)."""
+    from edrd_sb3.data.recorder import run_episode
+    from edrd_sb3.sb3.team_evaluation import EpisodeRecorder
+    from edrd_sb3.zoo.gif import episode_shares
+
+    venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
+    reward_model = EDRDRewardWrapper(venv, make_demos(), layout=layout).reward_model
+
+    class Still:
+        def reset(self, env, observations, seed):
+            pass
+
+        def act(self, observations):
+            return {a: 0 for a in observations}
+
+    recorder = EpisodeRecorder(KeepDeadAgents(DyingTeamEnv()))
+    episode = run_episode(recorder, Still(), seed=3)  # team reward base - 2 + i = 1 + i for agent i
+    episode["team_rewards"], episode["active"] = recorder.team_rewards(), recorder.active_flags()
+    living = np.array([[t <= 1, t <= 3, True] for t in range(1, 6)])  # alive during step t
+    np.testing.assert_array_equal(episode["active"], living)
+    np.testing.assert_allclose(episode["team_rewards"], [2.0, 2.5, 2.5, 3.0, 3.0])  # the living's mean
+    shares, _ = episode_shares(reward_model, episode, sign_aware=True)
+    assert (shares[~living] == 0).all()
+    np.testing.assert_allclose(shares.sum(axis=1), 1.0)

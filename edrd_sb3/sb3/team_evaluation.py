@@ -24,6 +24,7 @@ from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
 from edrd_sb3.sb3.policies import frozen_vecnormalize
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
+from edrd_sb3.sb3.vec_env import active_mask
 
 # Episode seeds. A run with --seed s collects its demonstrations from episodes s, s + 1, ... and
 # its env copies start from the same seeds; evaluations use blocks far from those, so a cloned
@@ -47,12 +48,13 @@ IGNORED_INFO_KEYS = ("TimeLimit.truncated", "terminal_observation", "episode", "
 
 class EpisodeRecorder(BaseParallelWrapper):
     """
-    Keeps what :func:`~edrd_sb3.data.recorder.run_episode` does not return: the infos of the last step
-    and, with ``record_frames=True``, the rewards of every step and one ``env.render()`` frame after
-    every step (so an episode of T steps has T frames).
+    Keeps what :func:`~edrd_sb3.data.recorder.run_episode` does not return: the infos of the last step,
+    the rewards and ``info["active"]`` flags of every step (agents that died are inactive: EDRD gives them
+    share 0) and, with ``record_frames=True``, one ``env.render()`` frame after every step (so an
+    episode of T steps has T frames).
 
     :param env: the PettingZoo ParallelEnv to record (built with ``render_mode="rgb_array"`` for frames)
-    :param record_frames: call ``render()`` after every step and keep the frames and the step rewards
+    :param record_frames: call ``render()`` after every step and keep the frames
     """
 
     def __init__(self, env: ParallelEnv, record_frames: bool = False) -> None:
@@ -61,21 +63,41 @@ class EpisodeRecorder(BaseParallelWrapper):
         self.last_infos: Dict[str, Dict[str, Any]] = {}
         self.frames: List[np.ndarray] = []
         self.step_rewards: List[Dict[str, float]] = []
+        self.step_active: List[Optional[np.ndarray]] = []
 
     def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
         observations, infos = self.env.reset(seed=seed, options=options)
         self.last_infos = infos
         self.frames = []
         self.step_rewards = []
+        self.step_active = []
         return observations, infos
 
     def step(self, actions: Dict[str, Any]):
         observations, rewards, terminations, truncations, infos = self.env.step(actions)
         self.last_infos = infos
-        if self.record_frames:
-            self.step_rewards.append({agent: float(r) for agent, r in rewards.items()})
+        self.step_rewards.append({agent: float(r) for agent, r in rewards.items()})
+        self.step_active.append(active_mask([infos.get(agent, {}) for agent in self.env.possible_agents]))
         self._record()
         return observations, rewards, terminations, truncations, infos
+
+    def team_rewards(self) -> np.ndarray:
+        """The team reward R of every step, ``[T]``: the mean of the living agents' rewards, as training splits it."""
+        agents = self.env.possible_agents
+        return np.array(
+            [
+                np.mean([r[a] for i, a in enumerate(agents) if a in r and (alive is None or alive[i])] or [0.0])
+                for r, alive in zip(self.step_rewards, self.step_active)
+            ],
+            dtype=np.float64,
+        )
+
+    def active_flags(self) -> Optional[np.ndarray]:
+        """Which agents were alive at each step of the episode, ``[T, n_agents]``; ``None`` when no step reported it."""
+        if all(flags is None for flags in self.step_active):
+            return None
+        everyone = np.ones(len(self.env.possible_agents), dtype=bool)
+        return np.stack([everyone if flags is None else flags for flags in self.step_active])
 
     def _record(self) -> None:
         if self.record_frames:
@@ -196,22 +218,22 @@ def record_team_episode(
     :param vecnormalize: observation statistics the model was trained with (object or path)
     :return: ``"frames"`` (one H x W x 3 uint8 array per step), ``"team_return"``, ``"ep_length"``,
         the raw (padded) ``"obs"`` and ``"actions"`` of every step ``[T, n_agents, ...]`` (the pairs
-        a discriminator scores) and ``"team_rewards"`` ``[T]`` (mean of the agents' rewards)
+        a discriminator scores), ``"team_rewards"`` ``[T]`` (mean of the living agents' rewards) and ``"active"``
+        ``[T, n_agents]`` (see :meth:`EpisodeRecorder.active_flags`; ``None`` when the env reports none)
     """
     if isinstance(vecnormalize, VecNormalize):
         vecnormalize = frozen_vecnormalize(vecnormalize)
     expert = SB3PolicyExpert(model, deterministic=deterministic, vecnormalize=vecnormalize, env=env)
     recorder = EpisodeRecorder(env, record_frames=True)
     episode = run_episode(recorder, expert, seed)
-    agents = list(env.possible_agents)
-    team_rewards = [float(np.mean([r[a] for a in agents if a in r])) for r in recorder.step_rewards]
     return {
         "frames": list(recorder.frames),
         TEAM_RETURN: episode["return"],
         EP_LENGTH: len(episode["obs"]),
         "obs": episode["obs"],
         "actions": episode["actions"],
-        "team_rewards": np.asarray(team_rewards, dtype=np.float64),
+        "team_rewards": recorder.team_rewards(),
+        "active": recorder.active_flags(),
     }
 
 

@@ -150,7 +150,8 @@ def episode_shares(
     observation_space: Optional[Any] = None,
 ) -> Tuple[np.ndarray, np.ndarray]:
     """
-    Shares alpha_i and scores D_i, each ``[T, n_agents]``, of a recorded episode (``obs``, ``actions``, ``team_rewards``).
+    Shares alpha_i and scores D_i, each ``[T, n_agents]``, of a recorded episode (``obs``, ``actions``,
+    ``team_rewards`` and, if the env reports it, ``active``: agents that died get share 0, as in training).
 
     :param observation_space: the env's per-agent observation space; an action mask it declares is cut off the
         observations before scoring, as in training (the discriminator never sees masks)
@@ -158,12 +159,8 @@ def episode_shares(
     observations = strip_action_mask(episode["obs"], observation_space)  # [T, n_agents, dim], once for the episode
     scores = np.stack([reward_model.score(obs, actions) for obs, actions in zip(observations, episode["actions"])])
     team_r = np.asarray(episode["team_rewards"], dtype=np.float64)
-    shares = np.concatenate(
-        [
-            reward_shares(scores[t : t + 1], team_r[t : t + 1], sign_aware=sign_aware, uniform_mix=uniform_mix)
-            for t in range(len(scores))
-        ]
-    )
+    # the T steps as T one-team rows: reward_shares splits every row on its own
+    shares = reward_shares(scores, team_r, sign_aware, episode.get("active"), uniform_mix=uniform_mix)
     return shares, scores
 
 
