@@ -80,7 +80,7 @@ def main() -> None:
             env.observation_space(env.possible_agents[0]),
         )
         team_r = episode["team_rewards"]
-        alive = np.ones(scores.shape, dtype=bool) if episode["active"] is None else episode["active"]
+        alive = episode["active"]
         mean_d = np.where(alive, scores, 0.0).sum(axis=0) / np.maximum(alive.sum(axis=0), 1)
         order = np.argsort(-mean_d)  # rank 0: the most expert-like agent of the episode (D while alive)
         share_returns = (shares * team_r[:, None]).sum(axis=0)[order]

@@ -17,7 +17,6 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3 import EDRDRewardWrapper, collect_demonstrations, make_vec_env
 from edrd_sb3.data.demonstrations import load_demonstrations, save_demonstrations
-from edrd_sb3.envs.dead_agents import KeepDeadAgents
 from edrd_sb3.envs.action_mask import MaskedBox, legal_actions, mask_slice, strip_action_mask, unmasked_space
 from edrd_sb3.sb3.action_mask import (
     MASKED_LOGIT,
@@ -214,8 +213,8 @@ def test_dead_agents_stay_legal_and_their_action_is_dropped():
     venv, layout = make_vec_env(MaskedToyEnv, n_envs=2, seed=0, env_kwargs=dict(die_at=2, max_steps=5))
     model = PPO(MaskedActorCriticPolicy, venv, n_steps=10, batch_size=20, seed=0)
     model.learn(total_timesteps=40)  # agent_1's zero observation after step 2: no legal action, any action goes
-    # the episode player takes a ParallelEnv whose agents stay: evaluate on the same KeepDeadAgents view
-    result = evaluate_team_policy(model, lambda: KeepDeadAgents(MaskedToyEnv(die_at=2, max_steps=5)), n_episodes=2)
+    # the episode player keeps agent_1 as training does (a zero observation: no legal action, any action goes)
+    result = evaluate_team_policy(model, lambda: MaskedToyEnv(die_at=2, max_steps=5), n_episodes=2)
     assert (result["ep_length"] == 5).all()
 
 

@@ -1,6 +1,7 @@
 """Agents that die before the episode ends: inert slots, no share, no discriminator training, R from the living."""
 
 import numpy as np
+import pytest
 from pettingzoo.test import parallel_api_test
 
 from edrd_sb3 import EDRDRewardWrapper, make_vec_env
@@ -72,7 +73,6 @@ def test_the_monitor_reports_the_living_agents_team_return():
 
 
 def test_a_wrong_observation_shape_names_the_agent_and_the_shapes():
-    import pytest
 
     class WrongShape(TeamTestEnv):
         def _obs(self):
@@ -92,29 +92,51 @@ def test_an_env_without_render_mode_is_accepted():
     assert venv.reset().shape == (3, 3)
 
 
-def test_the_share_tools_give_an_agent_that_died_no_share_and_split_r_among_the_living():
+class _Still:
+    """An expert that takes action 0 for every agent it is asked about."""
+
+    def reset(self, env, observations, seed):
+        pass
+
+    def act(self, observations):
+        return {a: 0 for a in observations}
+
+
+def test_evaluation_plays_an_env_whose_agents_leave_and_scores_the_living():
+    """train's final evaluation, evaluate and TeamEvalCallback play the user's env itself (not make_vec_env's
+    padded view): agents that leave must not crash it, and the team return is the living agents' mean, as the
+    monitor reports it in training."""
+    from stable_baselines3 import PPO
+
+    from edrd_sb3.sb3.team_evaluation import evaluate_team_policy
+
+    venv, _ = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
+    result = evaluate_team_policy(PPO("MlpPolicy", venv, n_steps=8, batch_size=8, seed=0), DyingTeamEnv, n_episodes=2)
+    np.testing.assert_allclose(result["team_return"], [-2.0, 3.0])  # seeds 0 and 1, see the monitor test above
+    assert (result["ep_length"] == 5).all()
+
+
+@pytest.mark.parametrize("padded", [False, True])
+def test_the_share_tools_give_an_agent_that_died_no_share_and_split_r_among_the_living(padded):
     """evaluate --gif's overlay and benchmarks/share_returns.py replay an episode's shares: as in training, an agent
-    that died gets share 0 and R is the living agents' mean reward (SMAX units die)."""
+    that died gets share 0 and R is the living agents' mean reward (SMAX units die), whether the env drops dead
+    agents (PettingZoo) or keeps them inactive (SMAX, KeepDeadAgents)."""
     from edrd_sb3.data.recorder import run_episode
     from edrd_sb3.sb3.team_evaluation import EpisodeRecorder
     from edrd_sb3.zoo.gif import episode_shares
 
     venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
     reward_model = EDRDRewardWrapper(venv, make_demos(), layout=layout).reward_model
-
-    class Still:
-        def reset(self, env, observations, seed):
-            pass
-
-        def act(self, observations):
-            return {a: 0 for a in observations}
-
-    recorder = EpisodeRecorder(KeepDeadAgents(DyingTeamEnv()))
-    episode = run_episode(recorder, Still(), seed=3)  # team reward base - 2 + i = 1 + i for agent i
+    recorder = EpisodeRecorder(KeepDeadAgents(DyingTeamEnv()) if padded else DyingTeamEnv())
+    episode = run_episode(recorder, _Still(), seed=3)  # team reward base - 2 + i = 1 + i for agent i
     episode["team_rewards"], episode["active"] = recorder.team_rewards(), recorder.active_flags()
     living = np.array([[t <= 1, t <= 3, True] for t in range(1, 6)])  # alive during step t
     np.testing.assert_array_equal(episode["active"], living)
     np.testing.assert_allclose(episode["team_rewards"], [2.0, 2.5, 2.5, 3.0, 3.0])  # the living's mean
+    assert np.isclose(episode["return"], 13.0)
+    # as in training: the observation an agent got on the step it died on, then zeros
+    gone = np.array([[2 < t, 4 < t, False] for t in range(1, 6)])
+    assert (episode["obs"][gone] == 0).all() and (episode["obs"][~gone] != 0).any(axis=-1).all()
     shares, _ = episode_shares(reward_model, episode, sign_aware=True)
     assert (shares[~living] == 0).all()
     np.testing.assert_allclose(shares.sum(axis=1), 1.0)

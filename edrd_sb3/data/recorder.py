@@ -17,12 +17,17 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int], options: Optional
     """
     Play one episode of ``expert`` in a PettingZoo ParallelEnv (the one episode player of the package).
 
+    Agents that leave ``env.agents`` before the end (PettingZoo's dead agents) are kept as training's
+    :class:`~edrd_sb3.envs.dead_agents.KeepDeadAgents` keeps them: a zero observation and a zero action in
+    their rows, and no part in the team reward.
+
     :param env: the ParallelEnv, reset with ``seed``
     :param expert: the demonstrator, reset after the env
     :param seed: seed of ``env.reset`` and ``expert.reset``
     :param options: ``options`` of ``env.reset`` (e.g. the formation env's ``{"map_index": k}``)
-    :return: ``"obs"`` and ``"actions"`` stacked ``[T, n_agents, ...]``, the team ``"return"`` and the
-        last step's ``"infos"`` (per agent; e.g. the formation env's episode metrics)
+    :return: ``"obs"`` and ``"actions"`` stacked ``[T, n_agents, ...]``, the team ``"return"`` (the sum over
+        steps of :func:`living_team_reward`) and the last step's ``"infos"`` (per agent; e.g. the formation
+        env's episode metrics)
     """
     agents = list(env.possible_agents)
     observations, _ = env.reset(seed=seed, options=options)
@@ -36,13 +41,36 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int], options: Optional
         missing = [a for a in env.agents if a not in actions]
         if missing:
             raise ValueError(f"The expert returned no action for {missing}.")
-        obs_rows.append(np.stack([np.asarray(observations[a]) for a in agents]))
-        act_rows.append(np.stack([np.asarray(actions[a]) for a in agents]))
+        obs_rows.append(np.stack([_value_or_zeros(observations, a, env.observation_space) for a in agents]))
+        act_rows.append(np.stack([_value_or_zeros(actions, a, env.action_space) for a in agents]))
         observations, rewards, terminations, truncations, infos = env.step({a: actions[a] for a in env.agents})
-        team_return += float(np.mean([rewards[a] for a in agents if a in rewards]))
+        team_return += living_team_reward(rewards, infos, agents)
         if all(terminations.get(a, False) or truncations.get(a, False) for a in agents):
             break
     return {"obs": np.stack(obs_rows), "actions": np.stack(act_rows), "return": team_return, "infos": infos}
+
+
+def _value_or_zeros(values: Dict[str, Any], agent: str, space_of: Any) -> np.ndarray:
+    """``values[agent]``, or zeros of the agent's space when it has left the episode."""
+    if agent in values:
+        return np.asarray(values[agent])
+    space = space_of(agent)
+    return np.zeros(space.shape, dtype=space.dtype)
+
+
+def living_agents(rewards: Dict[str, Any], infos: Dict[str, Any], agents: Sequence[str]) -> np.ndarray:
+    """
+    Which agents took part in a step, ``[n_agents]`` bool: those with a reward that no ``info["active"] = False``
+    marks dead (an agent that left the episode has no reward; SMAX and KeepDeadAgents keep dead agents with
+    ``active`` False).
+    """
+    return np.array([a in rewards and bool(infos.get(a, {}).get("active", True)) for a in agents])
+
+
+def living_team_reward(rewards: Dict[str, Any], infos: Dict[str, Any], agents: Sequence[str]) -> float:
+    """The team reward R of a step: the mean of the living agents' rewards (0 when none lives), as training splits it."""
+    living = [float(rewards[a]) for a, alive in zip(agents, living_agents(rewards, infos, agents)) if alive]
+    return float(np.mean(living)) if living else 0.0
 
 
 def episode_succeeded(metrics: Dict[str, float], success_metric: str) -> bool:

@@ -20,11 +20,10 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.core.atomic import atomic_path
-from edrd_sb3.data.recorder import run_episode
+from edrd_sb3.data.recorder import living_agents, living_team_reward, run_episode
 from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
 from edrd_sb3.sb3.policies import frozen_vecnormalize
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
-from edrd_sb3.sb3.vec_env import active_mask
 
 # Episode seeds. A run with --seed s collects its demonstrations from episodes s, s + 1, ... and
 # its env copies start from the same seeds; evaluations use blocks far from those, so a cloned
@@ -49,8 +48,8 @@ IGNORED_INFO_KEYS = ("TimeLimit.truncated", "terminal_observation", "episode", "
 class EpisodeRecorder(BaseParallelWrapper):
     """
     Keeps what :func:`~edrd_sb3.data.recorder.run_episode` does not return: the infos of the last step,
-    the rewards and ``info["active"]`` flags of every step (agents that died are inactive: EDRD gives them
-    share 0) and, with ``record_frames=True``, one ``env.render()`` frame after every step (so an
+    the team reward and which agents were alive at every step (agents that died get share 0 from EDRD)
+    and, with ``record_frames=True``, one ``env.render()`` frame after every step (so an
     episode of T steps has T frames).
 
     :param env: the PettingZoo ParallelEnv to record (built with ``render_mode="rgb_array"`` for frames)
@@ -62,42 +61,33 @@ class EpisodeRecorder(BaseParallelWrapper):
         self.record_frames = record_frames
         self.last_infos: Dict[str, Dict[str, Any]] = {}
         self.frames: List[np.ndarray] = []
-        self.step_rewards: List[Dict[str, float]] = []
-        self.step_active: List[Optional[np.ndarray]] = []
+        self.step_team_rewards: List[float] = []
+        self.step_active: List[np.ndarray] = []
 
     def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
         observations, infos = self.env.reset(seed=seed, options=options)
         self.last_infos = infos
         self.frames = []
-        self.step_rewards = []
+        self.step_team_rewards = []
         self.step_active = []
         return observations, infos
 
     def step(self, actions: Dict[str, Any]):
         observations, rewards, terminations, truncations, infos = self.env.step(actions)
         self.last_infos = infos
-        self.step_rewards.append({agent: float(r) for agent, r in rewards.items()})
-        self.step_active.append(active_mask([infos.get(agent, {}) for agent in self.env.possible_agents]))
+        agents = self.env.possible_agents
+        self.step_team_rewards.append(living_team_reward(rewards, infos, agents))
+        self.step_active.append(living_agents(rewards, infos, agents))
         self._record()
         return observations, rewards, terminations, truncations, infos
 
     def team_rewards(self) -> np.ndarray:
-        """The team reward R of every step, ``[T]``: the mean of the living agents' rewards, as training splits it."""
-        agents = self.env.possible_agents
-        return np.array(
-            [
-                np.mean([r[a] for i, a in enumerate(agents) if a in r and (alive is None or alive[i])] or [0.0])
-                for r, alive in zip(self.step_rewards, self.step_active)
-            ],
-            dtype=np.float64,
-        )
+        """The team reward R of every step of the episode, ``[T]`` (see :func:`~edrd_sb3.data.recorder.living_team_reward`)."""
+        return np.asarray(self.step_team_rewards, dtype=np.float64)
 
-    def active_flags(self) -> Optional[np.ndarray]:
-        """Which agents were alive at each step of the episode, ``[T, n_agents]``; ``None`` when no step reported it."""
-        if all(flags is None for flags in self.step_active):
-            return None
-        everyone = np.ones(len(self.env.possible_agents), dtype=bool)
-        return np.stack([everyone if flags is None else flags for flags in self.step_active])
+    def active_flags(self) -> np.ndarray:
+        """Which agents were alive at each step of the episode, ``[T, n_agents]`` (see :func:`~edrd_sb3.data.recorder.living_agents`)."""
+        return np.asarray(self.step_active, dtype=bool).reshape(len(self.step_active), len(self.env.possible_agents))
 
     def _record(self) -> None:
         if self.record_frames:
@@ -219,7 +209,7 @@ def record_team_episode(
     :return: ``"frames"`` (one H x W x 3 uint8 array per step), ``"team_return"``, ``"ep_length"``,
         the raw (padded) ``"obs"`` and ``"actions"`` of every step ``[T, n_agents, ...]`` (the pairs
         a discriminator scores), ``"team_rewards"`` ``[T]`` (mean of the living agents' rewards) and ``"active"``
-        ``[T, n_agents]`` (see :meth:`EpisodeRecorder.active_flags`; ``None`` when the env reports none)
+        ``[T, n_agents]`` (which agents were alive)
     """
     if isinstance(vecnormalize, VecNormalize):
         vecnormalize = frozen_vecnormalize(vecnormalize)
