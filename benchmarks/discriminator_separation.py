@@ -77,6 +77,8 @@ def measure(args: argparse.Namespace, grad_penalty: float, data: Dict[str, Dict[
 
 def flatten(demos, layout: TeamLayout) -> Dict[str, np.ndarray]:
     """Every agent's pair of every step (time-major, as the team's blame shares need) with its type id."""
+    if demos.active is not None:
+        raise SystemExit("These demonstrations have agents that die; the team shares here need every agent at every step.")
     pairs = demos.pairs_of_agents(list(range(layout.n_agents)))
     return {**pairs, "types": np.tile(layout.agent_type_ids, len(demos))}
 

@@ -140,3 +140,22 @@ def test_the_share_tools_give_an_agent_that_died_no_share_and_split_r_among_the_
     shares, _ = episode_shares(reward_model, episode, sign_aware=True)
     assert (shares[~living] == 0).all()
     np.testing.assert_allclose(shares.sum(axis=1), 1.0)
+
+
+def test_demonstrations_leave_out_the_pairs_of_agents_that_died(tmp_path):
+    """A dead unit's (zero observation, forced action) pair is the env's, not the expert's: training never shows the
+    discriminator such pairs of its agents, so the expert's side must not have them either (SMAX: 12 % of 3m's)."""
+    from edrd_sb3 import collect_demonstrations, load_demonstrations, save_demonstrations
+    from edrd_sb3.core.reward_model import EDRDRewardModel
+
+    demos = collect_demonstrations(DyingTeamEnv, n_demos=10, expert=_Still(), progress=False)
+    living = np.array([[t <= 1, t <= 3, True] for t in range(1, 6)] * 2)  # two 5-step episodes
+    np.testing.assert_array_equal(demos.active, living)
+    loaded = load_demonstrations(save_demonstrations(str(tmp_path / "demos.npz"), demos))
+    np.testing.assert_array_equal(loaded.active, living)
+    pairs = loaded.pairs_of_agents()
+    assert len(pairs["obs"]) == len(pairs["actions"]) == living.sum() == 18
+    assert len(loaded.pairs_of_agents([0])["obs"]) == 2  # agent_0 lived for the first step of each episode
+    venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
+    model = EDRDRewardModel.from_demonstrations(loaded, layout, venv.observation_space, venv.action_space)
+    assert sum(len(pairs["obs"]) for pairs in model.expert_pairs) == 18

@@ -5,7 +5,10 @@ Arrays: ``obs`` ``[N, n_agents, *obs_shape]``, ``actions`` ``[N, n_agents, *act_
 and types, space descriptions, expert kind, per-episode returns, the filter used, package version).
 Envs with an action mask in the observation (:mod:`edrd_sb3.envs.action_mask`) keep ``obs``
 without it and the masks in the optional ``action_masks`` ``[N, n_agents, n_actions]`` (for
-behaviour cloning; the discriminator never sees them).
+behaviour cloning; the discriminator never sees them). Envs whose agents die keep which agents
+were alive in the optional ``active`` ``[N, n_agents]``: a dead agent's (zero or "stop-only")
+pair is the env's, not the expert's, so :meth:`Demonstrations.pairs_of_agents` leaves it out, as
+training leaves the dead agents' pairs out of what the discriminator learns from.
 """
 
 import json
@@ -24,7 +27,7 @@ from edrd_sb3.version import __version__
 
 FORMAT_VERSION = 1
 REQUIRED_ARRAYS = ("obs", "actions", "episode", "meta")
-OPTIONAL_ARRAYS = ("action_masks",)
+OPTIONAL_ARRAYS = ("action_masks", "active")
 
 
 class DemonstrationError(ValueError):
@@ -54,6 +57,7 @@ class Demonstrations:
     :param episode: index of the episode each row comes from, ``[N]``
     :param meta: everything else (see module docstring)
     :param action_masks: legal actions when the observations carried a mask, ``[N, n_agents, n_actions]``
+    :param active: which agents were alive, ``[N, n_agents]`` bool (``None``: all of them)
     """
 
     obs: np.ndarray
@@ -61,6 +65,7 @@ class Demonstrations:
     episode: np.ndarray
     meta: Dict[str, Any] = field(default_factory=dict)
     action_masks: Optional[np.ndarray] = None
+    active: Optional[np.ndarray] = None
 
     def __post_init__(self) -> None:
         check_arrays(self.obs, self.actions, self.episode)
@@ -68,6 +73,12 @@ class Demonstrations:
             raise DemonstrationError(
                 f"Malformed demonstrations: `action_masks` has shape {self.action_masks.shape}, obs {self.obs.shape}."
             )
+        if self.active is not None:
+            if self.active.shape != self.obs.shape[:2]:
+                raise DemonstrationError(
+                    f"Malformed demonstrations: `active` has shape {self.active.shape}, it must be {self.obs.shape[:2]}."
+                )
+            self.active = self.active.astype(bool)
 
     def __len__(self) -> int:
         return len(self.obs)
@@ -80,24 +91,27 @@ class Demonstrations:
         self, agent_indices: Optional[Sequence[int]] = None, rows: Optional[np.ndarray] = None
     ) -> Dict[str, np.ndarray]:
         """
-        (obs, action) pairs of the given agents in the given rows, flattened over rows, then agents.
+        (obs, action) pairs of the given agents in the given rows, flattened over rows, then agents;
+        the pairs of agents that were dead (``active``) are left out.
 
         :param agent_indices: the agents to keep (default: all)
         :param rows: boolean mask or indices of the rows (joint steps) to keep (default: all)
-        :return: ``"obs"`` ``[n_rows * n_agents, *obs_shape]`` and ``"actions"``
-            ``[n_rows * n_agents, *act_shape]`` (and ``"action_masks"`` when the demos have them)
+        :return: ``"obs"`` ``[n_pairs, *obs_shape]`` and ``"actions"`` ``[n_pairs, *act_shape]`` (and
+            ``"action_masks"`` when the demos have them), ``n_pairs = n_rows * n_agents`` minus the dead
         """
         arrays = {"obs": self.obs, "actions": self.actions}
         if self.action_masks is not None:
             arrays["action_masks"] = self.action_masks
+        alive = np.ones(self.obs.shape[:2], dtype=bool) if self.active is None else self.active
         pairs = {}
-        for key, array in arrays.items():
+        for key, array in {**arrays, "alive": alive}.items():
             if rows is not None:
                 array = array[rows]
             if agent_indices is not None:
                 array = array[:, agent_indices]
             pairs[key] = array.reshape(-1, *array.shape[2:])
-        return pairs
+        alive = pairs.pop("alive")
+        return {key: array[alive] for key, array in pairs.items()}
 
 
 def check_arrays(obs: np.ndarray, actions: np.ndarray, episode: np.ndarray) -> None:
@@ -187,7 +201,7 @@ def save_demonstrations(path: str, demos: Demonstrations) -> str:
     if not path.endswith(".npz"):
         path += ".npz"
     meta = {"format_version": FORMAT_VERSION, "package_version": __version__, **demos.meta}
-    optional = {} if demos.action_masks is None else {"action_masks": demos.action_masks}
+    optional = {key: getattr(demos, key) for key in OPTIONAL_ARRAYS if getattr(demos, key) is not None}
     with atomic_path(path, suffix=".npz") as tmp:
         np.savez_compressed(
             tmp, obs=demos.obs, actions=demos.actions, episode=demos.episode, meta=np.array(json.dumps(meta)), **optional
@@ -230,7 +244,9 @@ def load_demonstrations(path: str, env: Any = None) -> Demonstrations:
         raise DemonstrationError(
             f"{path!r} uses format version {meta['format_version']}; this edrd_sb3 reads up to {FORMAT_VERSION}. Upgrade edrd_sb3."
         )
-    demos = Demonstrations(arrays["obs"], arrays["actions"], arrays["episode"], meta, arrays.get("action_masks"))
+    demos = Demonstrations(
+        arrays["obs"], arrays["actions"], arrays["episode"], meta, arrays.get("action_masks"), arrays.get("active")
+    )
     if env is not None:
         validate_against_env(demos, env)
     return demos

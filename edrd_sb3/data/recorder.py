@@ -25,7 +25,8 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int], options: Optional
     :param expert: the demonstrator, reset after the env
     :param seed: seed of ``env.reset`` and ``expert.reset``
     :param options: ``options`` of ``env.reset`` (e.g. the formation env's ``{"map_index": k}``)
-    :return: ``"obs"`` and ``"actions"`` stacked ``[T, n_agents, ...]``, the team ``"return"`` (the sum over
+    :return: ``"obs"`` and ``"actions"`` stacked ``[T, n_agents, ...]``, ``"active"`` ``[T, n_agents]`` (which
+        agents took part in each step, :func:`living_agents`), the team ``"return"`` (the sum over
         steps of :func:`living_team_reward`) and the last step's ``"infos"`` (per agent; e.g. the formation
         env's episode metrics)
     """
@@ -34,6 +35,7 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int], options: Optional
     expert.reset(env, observations, seed)
     obs_rows: List[np.ndarray] = []
     act_rows: List[np.ndarray] = []
+    alive_rows: List[np.ndarray] = []
     team_return = 0.0
     infos: Dict[str, Any] = {}
     while env.agents:
@@ -44,10 +46,14 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int], options: Optional
         obs_rows.append(np.stack([_value_or_zeros(observations, a, env.observation_space) for a in agents]))
         act_rows.append(np.stack([_value_or_zeros(actions, a, env.action_space) for a in agents]))
         observations, rewards, terminations, truncations, infos = env.step({a: actions[a] for a in env.agents})
+        alive_rows.append(living_agents(rewards, infos, agents))
         team_return += living_team_reward(rewards, infos, agents)
         if all(terminations.get(a, False) or truncations.get(a, False) for a in agents):
             break
-    return {"obs": np.stack(obs_rows), "actions": np.stack(act_rows), "return": team_return, "infos": infos}
+    return {
+        "obs": np.stack(obs_rows), "actions": np.stack(act_rows), "active": np.stack(alive_rows), "return": team_return,
+        "infos": infos,
+    }
 
 
 def _value_or_zeros(values: Dict[str, Any], agent: str, space_of: Any) -> np.ndarray:
@@ -168,6 +174,7 @@ def collect_demonstrations(
     obs = strip_action_mask(obs, obs_space)
     actions = np.concatenate([episodes[i]["actions"] for i in kept])[:n_demos]
     episode = np.concatenate([np.full(len(episodes[i]["obs"]), k) for k, i in enumerate(kept)])[:n_demos]
+    active = np.concatenate([episodes[i]["active"] for i in kept])[:n_demos]  # dead units' pairs: not the expert's
     first = par_env.possible_agents[0]
     all_returns = [ep["return"] for ep in episodes]
     meta = {
@@ -188,7 +195,9 @@ def collect_demonstrations(
         **({"success_rate_all_episodes": float(np.mean(successful))} if successful is not None else {}),
     }
     actions = actions.astype(np.int64) if np.issubdtype(actions.dtype, np.integer) else actions.astype(np.float32)
-    return Demonstrations(obs.astype(np.float32), actions, episode.astype(np.int64), meta, masks)
+    return Demonstrations(
+        obs.astype(np.float32), actions, episode.astype(np.int64), meta, masks, None if active.all() else active
+    )
 
 
 def successful_note(meta: Dict[str, Any]) -> str:
