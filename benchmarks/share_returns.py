@@ -14,10 +14,11 @@ collision is the only early end an agent can choose.
 
 import argparse
 from collections import defaultdict
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Tuple
 
 import numpy as np
 
+from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.registry import env_agent_types, evaluation_env_kwargs, get_env_spec, make_parallel_env
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
@@ -45,30 +46,43 @@ def find_run_folder(path: str) -> str:
     """The one finished run folder at or below ``path``."""
     found = finished_run_folders(path)
     if len(found) != 1:
-        raise SystemExit(f"Expected one finished run folder under {path}, found {len(found)}: {found}")
+        shown = ", ".join(found[:5]) + (f", ... ({len(found) - 5} more)" if len(found) > 5 else "")
+        raise SystemExit(f"Expected one finished run folder under {path}, found {len(found)}{': ' if found else ''}{shown}; "
+                         "point this at one run folder or benchmark cell.")
     return found[0]
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def edrd_run_arguments(doc: str, default_episodes: int) -> argparse.Namespace:
+    """The command line of the scripts that replay an EDRD run's final model: the run, episodes, first seed."""
+    parser = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", help="a run folder (or a benchmark cell holding one)")
-    parser.add_argument("-n", "--episodes", type=int, default=100)
+    parser.add_argument("-n", "--episodes", type=int, default=default_episodes)
     parser.add_argument("--seed", type=int, default=1000, help="seed of the first episode")
-    args = parser.parse_args()
+    return parser.parse_args()
 
-    root = find_run_folder(args.run)
+
+def open_edrd_run(path: str) -> Tuple[str, str, RunPaths, Any, EDRDRewardModel]:
+    """The run folder at or below ``path``, its env name, paths, evaluation env (held-out, as ``evaluate``) and
+    discriminator (as saved with the final model); a SystemExit for a run without one."""
+    root = find_run_folder(path)
     saved = RunPaths(root, "").read_args()
-    paths = RunPaths(root, saved["env"])
     env_name = saved["env"]
+    paths = RunPaths(root, env_name)
     env = make_parallel_env(env_name, evaluation_env_kwargs(env_name, run_env_kwargs(paths)))
+    agent_types = env_agent_types(env_name, list(env.possible_agents), saved.get("agent_types"))
+    reward_model = run_reward_model(paths, paths.final_model, env, agent_types)
+    if reward_model is None:
+        raise SystemExit(f"{root} has no discriminator: run this on an EDRD run.")
+    return root, env_name, paths, env, reward_model
+
+
+def main() -> None:
+    args = edrd_run_arguments(__doc__, default_episodes=100)
+    root, env_name, paths, env, reward_model = open_edrd_run(args.run)
     recorder = EpisodeRecorder(env)
     expert = SB3PolicyExpert(paths.final_model, vecnormalize=vecnormalize_for_model(paths.final_model), env=env)
     spec = get_env_spec(env_name)
-    agent_types = env_agent_types(env_name, list(env.possible_agents), saved.get("agent_types"))
     n = len(env.possible_agents)
-    reward_model = run_reward_model(paths, paths.final_model, env, agent_types)  # once, not per episode
-    if reward_model is None:
-        raise SystemExit(f"{root} has no discriminator: run this on an EDRD run.")
     decomposition = hp.split_edrd(paths.read_config())[0]
     rows: Dict[str, List[Dict[str, Any]]] = defaultdict(list)
     for k in range(args.episodes):

@@ -5,6 +5,7 @@ import re
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -71,3 +72,18 @@ def test_share_returns_names_how_formation_and_smax_episodes_end(monkeypatch):
     assert outcome({"win_rate": 1.0, "ally_units_alive": 2}) == "won"
     assert outcome({"win_rate": 0.0, "ally_units_alive": 0}) == "lost"
     assert outcome({"win_rate": 0.0, "ally_units_alive": 1}) == "time limit"
+
+
+def test_d_by_action_averages_each_action_where_it_is_legal(monkeypatch):
+    monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
+    from d_by_action import mean_d_per_action
+
+    class ActionIsD:
+        def score(self, obs, actions):
+            return obs[:, 0] * 0 + actions / 10.0 + obs[:, 0]
+
+    obs = np.array([[[0.0], [0.5]], [[0.2], [0.0]]])  # 2 team rows of 2 agents
+    legal = np.array([[[True, True, False], [True, False, False]], [[True, True, False], [False, True, False]]])
+    d = mean_d_per_action(ActionIsD(), obs, legal, n_agents=2)
+    np.testing.assert_allclose(d[:2], [(0.0 + 0.5 + 0.2) / 3, 0.1 + (0.0 + 0.2 + 0.0) / 3])
+    assert np.isnan(d[2])  # never legal: not scored
