@@ -22,7 +22,6 @@ from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.registry import env_agent_types, evaluation_env_kwargs, get_env_spec, make_parallel_env
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
-from edrd_sb3.sb3.team_evaluation import EpisodeRecorder
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.zoo.benchmark import finished_run_folders
 from edrd_sb3.zoo.gif import episode_shares, run_reward_model
@@ -79,16 +78,13 @@ def open_edrd_run(path: str) -> Tuple[str, str, RunPaths, Any, EDRDRewardModel]:
 def main() -> None:
     args = edrd_run_arguments(__doc__, default_episodes=100)
     root, env_name, paths, env, reward_model = open_edrd_run(args.run)
-    recorder = EpisodeRecorder(env)
     expert = SB3PolicyExpert(paths.final_model, vecnormalize=vecnormalize_for_model(paths.final_model), env=env)
     spec = get_env_spec(env_name)
     n = len(env.possible_agents)
     decomposition = hp.split_edrd(paths.read_config())[0]
     rows: Dict[str, List[Dict[str, Any]]] = defaultdict(list)
     for k in range(args.episodes):
-        episode = run_episode(recorder, expert, args.seed + k)
-        episode["team_rewards"] = recorder.team_rewards()
-        episode["active"] = recorder.active_flags()  # SMAX: dead units get share 0, as in training
+        episode = run_episode(env, expert, args.seed + k)
         shares, scores = episode_shares(
             reward_model, episode, bool(decomposition["sign_aware"]), float(decomposition["uniform_mix"]),
             env.observation_space(env.possible_agents[0]),

@@ -122,14 +122,12 @@ def test_the_share_tools_give_an_agent_that_died_no_share_and_split_r_among_the_
     that died gets share 0 and R is the living agents' mean reward (SMAX units die), whether the env drops dead
     agents (PettingZoo) or keeps them inactive (SMAX, KeepDeadAgents)."""
     from edrd_sb3.data.recorder import run_episode
-    from edrd_sb3.sb3.team_evaluation import EpisodeRecorder
     from edrd_sb3.zoo.gif import episode_shares
 
     venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
     reward_model = EDRDRewardWrapper(venv, make_demos(), layout=layout).reward_model
-    recorder = EpisodeRecorder(KeepDeadAgents(DyingTeamEnv()) if padded else DyingTeamEnv())
-    episode = run_episode(recorder, _Still(), seed=3)  # team reward base - 2 + i = 1 + i for agent i
-    episode["team_rewards"], episode["active"] = recorder.team_rewards(), recorder.active_flags()
+    env = KeepDeadAgents(DyingTeamEnv()) if padded else DyingTeamEnv()
+    episode = run_episode(env, _Still(), seed=3)  # team reward base - 2 + i = 1 + i for agent i
     living = np.array([[t <= 1, t <= 3, True] for t in range(1, 6)])  # alive during step t
     np.testing.assert_array_equal(episode["active"], living)
     np.testing.assert_allclose(episode["team_rewards"], [2.0, 2.5, 2.5, 3.0, 3.0])  # the living's mean

@@ -26,9 +26,9 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int], options: Optional
     :param seed: seed of ``env.reset`` and ``expert.reset``
     :param options: ``options`` of ``env.reset`` (e.g. the formation env's ``{"map_index": k}``)
     :return: ``"obs"`` and ``"actions"`` stacked ``[T, n_agents, ...]``, ``"active"`` ``[T, n_agents]`` (which
-        agents took part in each step, :func:`living_agents`), the team ``"return"`` (the sum over
-        steps of :func:`living_team_reward`) and the last step's ``"infos"`` (per agent; e.g. the formation
-        env's episode metrics)
+        agents took part in each step, :func:`living_agents`), ``"team_rewards"`` ``[T]`` (R of each step,
+        :func:`living_team_reward`), the team ``"return"`` (their sum) and the last step's ``"infos"`` (per
+        agent; e.g. the formation env's episode metrics)
     """
     agents = list(env.possible_agents)
     observations, _ = env.reset(seed=seed, options=options)
@@ -36,7 +36,7 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int], options: Optional
     obs_rows: List[np.ndarray] = []
     act_rows: List[np.ndarray] = []
     alive_rows: List[np.ndarray] = []
-    team_return = 0.0
+    team_rewards: List[float] = []
     infos: Dict[str, Any] = {}
     while env.agents:
         actions = expert.act(observations)
@@ -47,12 +47,12 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int], options: Optional
         act_rows.append(np.stack([_value_or_zeros(actions, a, env.action_space) for a in agents]))
         observations, rewards, terminations, truncations, infos = env.step({a: actions[a] for a in env.agents})
         alive_rows.append(living_agents(rewards, infos, agents))
-        team_return += living_team_reward(rewards, infos, agents)
+        team_rewards.append(living_team_reward(rewards, infos, agents))
         if all(terminations.get(a, False) or truncations.get(a, False) for a in agents):
             break
     return {
-        "obs": np.stack(obs_rows), "actions": np.stack(act_rows), "active": np.stack(alive_rows), "return": team_return,
-        "infos": infos,
+        "obs": np.stack(obs_rows), "actions": np.stack(act_rows), "active": np.stack(alive_rows),
+        "team_rewards": np.asarray(team_rewards, dtype=np.float64), "return": float(np.sum(team_rewards)), "infos": infos,
     }
 
 

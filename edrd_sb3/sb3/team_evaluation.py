@@ -20,7 +20,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.core.atomic import atomic_path
-from edrd_sb3.data.recorder import living_agents, living_team_reward, run_episode
+from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.registry import EnvLike, env_spec_or_none, make_parallel_env
 from edrd_sb3.sb3.policies import frozen_vecnormalize
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
@@ -47,10 +47,9 @@ IGNORED_INFO_KEYS = ("TimeLimit.truncated", "terminal_observation", "episode", "
 
 class EpisodeRecorder(BaseParallelWrapper):
     """
-    Keeps what :func:`~edrd_sb3.data.recorder.run_episode` does not return: the infos of the last step,
-    the team reward and which agents were alive at every step (agents that died get share 0 from EDRD)
-    and, with ``record_frames=True``, one ``env.render()`` frame after every step (so an
-    episode of T steps has T frames).
+    Keeps what :func:`~edrd_sb3.data.recorder.run_episode` does not return: the infos of the last step
+    and, with ``record_frames=True``, one ``env.render()`` frame after every step (so an episode of T
+    steps has T frames).
 
     :param env: the PettingZoo ParallelEnv to record (built with ``render_mode="rgb_array"`` for frames)
     :param record_frames: call ``render()`` after every step and keep the frames
@@ -61,33 +60,18 @@ class EpisodeRecorder(BaseParallelWrapper):
         self.record_frames = record_frames
         self.last_infos: Dict[str, Dict[str, Any]] = {}
         self.frames: List[np.ndarray] = []
-        self.step_team_rewards: List[float] = []
-        self.step_active: List[np.ndarray] = []
 
     def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
         observations, infos = self.env.reset(seed=seed, options=options)
         self.last_infos = infos
         self.frames = []
-        self.step_team_rewards = []
-        self.step_active = []
         return observations, infos
 
     def step(self, actions: Dict[str, Any]):
         observations, rewards, terminations, truncations, infos = self.env.step(actions)
         self.last_infos = infos
-        agents = self.env.possible_agents
-        self.step_team_rewards.append(living_team_reward(rewards, infos, agents))
-        self.step_active.append(living_agents(rewards, infos, agents))
         self._record()
         return observations, rewards, terminations, truncations, infos
-
-    def team_rewards(self) -> np.ndarray:
-        """The team reward R of every step of the episode, ``[T]`` (see :func:`~edrd_sb3.data.recorder.living_team_reward`)."""
-        return np.asarray(self.step_team_rewards, dtype=np.float64)
-
-    def active_flags(self) -> np.ndarray:
-        """Which agents were alive at each step of the episode, ``[T, n_agents]`` (see :func:`~edrd_sb3.data.recorder.living_agents`)."""
-        return np.asarray(self.step_active, dtype=bool).reshape(len(self.step_active), len(self.env.possible_agents))
 
     def _record(self) -> None:
         if self.record_frames:
@@ -222,8 +206,8 @@ def record_team_episode(
         EP_LENGTH: len(episode["obs"]),
         "obs": episode["obs"],
         "actions": episode["actions"],
-        "team_rewards": recorder.team_rewards(),
-        "active": recorder.active_flags(),
+        "team_rewards": episode["team_rewards"],
+        "active": episode["active"],
     }
 
 
