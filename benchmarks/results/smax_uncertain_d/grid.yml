@@ -19,3 +19,7 @@ variants:
   - edrd.grad_penalty:100.0
   - edrd.label_smoothing:0.25
   name: gp100_smooth25
+- args:
+  - -params
+  - edrd.uniform_mix:0.5
+  name: mix50
