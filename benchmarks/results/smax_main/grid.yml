@@ -1,5 +1,6 @@
 algos:
 - mappo
+- ppo
 envs:
 - smax-3m
 exclude:

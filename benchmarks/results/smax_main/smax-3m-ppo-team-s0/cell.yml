@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: smax-3m
+executor: local
+final_mean_team_return: 1.831250092247501
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-3m-ppo-team-s0/ppo/smax-3m_1
+seed: 0
+status: done
+updated: '2026-12-18T14:19:41Z'
+variant: default
+variant_args: []
+wall_time_s: 2142.7
