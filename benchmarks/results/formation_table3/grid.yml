@@ -1,7 +1,9 @@
 algos:
 - rmappo
+- recurrent_ppo
 envs:
 - formation-64-0.15
+- formation-32-0.05
 exclude:
 - algo: recurrent_ppo
   reward: edrd
@@ -117,3 +119,7 @@ train_args:
 variants:
 - args: []
   name: default
+- args:
+  - -n
+  - '10000000'
+  name: n10m

@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 52.92666666666667
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3/formation-32-0.05-recurrent_ppo-team-s0/recurrent_ppo/formation-32-0.05_1
+seed: 0
+status: done
+updated: '2026-12-18T14:57:19Z'
+variant: default
+variant_args: []
+wall_time_s: 798.7

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 31.41666666666667
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3/formation-32-0.05-rmappo-edrd-s0/rmappo/formation-32-0.05_1
+seed: 0
+status: done
+updated: '2026-12-18T14:53:51Z'
+variant: default
+variant_args: []
+wall_time_s: 1000.6

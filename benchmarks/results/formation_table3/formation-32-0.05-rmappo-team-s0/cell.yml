@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 69.54333333333334
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3/formation-32-0.05-rmappo-team-s0/rmappo/formation-32-0.05_1
+seed: 0
+status: done
+updated: '2026-12-18T14:36:48Z'
+variant: default
+variant_args: []
+wall_time_s: 1007.9
