@@ -80,7 +80,7 @@ def test_d_by_action_averages_each_action_where_it_is_legal(monkeypatch):
 
     class ActionIsD:
         def score(self, obs, actions):
-            return obs[:, 0] * 0 + actions / 10.0 + obs[:, 0]
+            return actions / 10.0 + obs[:, 0]
 
     obs = np.array([[[0.0], [0.5]], [[0.2], [0.0]]])  # 2 team rows of 2 agents
     legal = np.array([[[True, True, False], [True, False, False]], [[True, True, False], [False, True, False]]])
