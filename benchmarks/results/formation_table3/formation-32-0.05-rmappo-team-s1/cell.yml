@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 54.69666666666668
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3/formation-32-0.05-rmappo-team-s1/rmappo/formation-32-0.05_1
+seed: 1
+status: done
+updated: '2026-12-18T15:25:15Z'
+variant: default
+variant_args: []
+wall_time_s: 1140.1
