@@ -46,8 +46,9 @@ def run_episode(env: Any, expert: Expert, seed: Optional[int], options: Optional
         obs_rows.append(np.stack([_value_or_zeros(observations, a, env.observation_space) for a in agents]))
         act_rows.append(np.stack([_value_or_zeros(actions, a, env.action_space) for a in agents]))
         observations, rewards, terminations, truncations, infos = env.step({a: actions[a] for a in env.agents})
-        alive_rows.append(living_agents(rewards, infos, agents))
-        team_rewards.append(living_team_reward(rewards, infos, agents))
+        alive = living_agents(rewards, infos, agents)
+        alive_rows.append(alive)
+        team_rewards.append(living_team_reward(rewards, alive, agents))
         if all(terminations.get(a, False) or truncations.get(a, False) for a in agents):
             break
     return {
@@ -73,9 +74,10 @@ def living_agents(rewards: Dict[str, Any], infos: Dict[str, Any], agents: Sequen
     return np.array([a in rewards and bool(infos.get(a, {}).get("active", True)) for a in agents])
 
 
-def living_team_reward(rewards: Dict[str, Any], infos: Dict[str, Any], agents: Sequence[str]) -> float:
-    """The team reward R of a step: the mean of the living agents' rewards (0 when none lives), as training splits it."""
-    living = [float(rewards[a]) for a, alive in zip(agents, living_agents(rewards, infos, agents)) if alive]
+def living_team_reward(rewards: Dict[str, Any], alive: np.ndarray, agents: Sequence[str]) -> float:
+    """The team reward R of a step: the mean of the living agents' rewards (``alive``: :func:`living_agents`; 0 when
+    none lives), as training splits it."""
+    living = [float(rewards[a]) for a, is_alive in zip(agents, alive) if is_alive]
     return float(np.mean(living)) if living else 0.0
 
 
