@@ -157,3 +157,11 @@ def test_demonstrations_leave_out_the_pairs_of_agents_that_died(tmp_path):
     venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
     model = EDRDRewardModel.from_demonstrations(loaded, layout, venv.observation_space, venv.action_space)
     assert sum(len(pairs["obs"]) for pairs in model.expert_pairs) == 18
+
+
+def test_demonstrations_with_a_misshapen_active_array_are_refused():
+    from edrd_sb3.data.demonstrations import DemonstrationError, Demonstrations
+
+    obs, actions, episode = np.zeros((4, 3, 2), np.float32), np.zeros((4, 3), np.int64), np.zeros(4, np.int64)
+    with pytest.raises(DemonstrationError, match=r"`active` has shape \(4, 2\), it must be \(4, 3\)"):
+        Demonstrations(obs, actions, episode, active=np.ones((4, 2), bool))

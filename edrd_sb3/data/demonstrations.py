@@ -76,7 +76,8 @@ class Demonstrations:
         if self.active is not None:
             if self.active.shape != self.obs.shape[:2]:
                 raise DemonstrationError(
-                    f"Malformed demonstrations: `active` has shape {self.active.shape}, it must be {self.obs.shape[:2]}."
+                    f"Malformed demonstrations: `active` has shape {self.active.shape}, it must be {self.obs.shape[:2]} "
+                    "(one flag per row and agent); re-collect them with python -m edrd_sb3.collect."
                 )
             self.active = self.active.astype(bool)
 
