@@ -35,8 +35,17 @@ from edrd_sb3.zoo.runs import RunPaths, run_env_kwargs, vecnormalize_for_model
 from share_returns import find_run_folder  # benchmarks/: the one finished run folder under a path
 
 
+TAIL = 20  # steps of the trail looked at for agents that never arrive
+
+
 class LastMove(BaseParallelWrapper):
-    """Keeps the positions and actions of the last step (before it was taken) and its team reward."""
+    """Keeps the positions and actions of the last step (before it was taken), its team reward and the
+    agents' cells after every step of the episode (``trail``)."""
+
+    def reset(self, seed=None, options=None):
+        out = self.env.reset(seed=seed, options=options)
+        self.trail = []
+        return out
 
     def step(self, actions):
         env = self.env.unwrapped
@@ -44,7 +53,21 @@ class LastMove(BaseParallelWrapper):
         self.actions = [int(actions[a]) for a in env.possible_agents]
         out = self.env.step(actions)
         self.team_reward = float(np.mean(list(out[1].values())))
+        self.trail.append([tuple(p) for p in env.positions])
         return out
+
+
+def stall(env: LastMove) -> Dict[str, object]:
+    """Where each agent is at the end of an episode that ran out of time: on its goal or not, its BFS
+    distance to it, and how many distinct cells it visited in the last ``TAIL`` steps (1: it stood still,
+    2: it stepped back and forth)."""
+    base = env.unwrapped
+    goals = [tuple(g) for g in base.goals]
+    last = env.trail[-1]
+    tail = env.trail[-TAIL:]
+    return {"final_on_goal": [cell == goal for cell, goal in zip(last, goals)],
+            "final_distance": [int(base.goal_distances[i][cell]) for i, cell in enumerate(last)],
+            "tail_cells": [len({step[i] for step in tail}) for i in range(len(goals))]}
 
 
 def crasher(env: LastMove) -> Optional[int]:
@@ -65,7 +88,7 @@ def ending(env: LastMove, episode: Dict[str, Any], reward_model: Optional[Any], 
     if metrics["success"]:
         return {"outcome": "goal"}
     if not metrics["collision"]:
-        return {"outcome": "time limit", "goal_distance": metrics["mean_goal_distance"]}
+        return {"outcome": "time limit", "goal_distance": metrics["mean_goal_distance"], **stall(env)}
     goals = [tuple(g) for g in base.goals]
     on_goal = [cell == goal for cell, goal in zip(env.before, goals)]
     left_goal = any(was and act != 0 for was, act in zip(on_goal, env.actions))
@@ -130,6 +153,24 @@ def main() -> None:
         who = Counter(e.get("crasher") for e in group if e.get("crasher") is not None)
         agents = ", ".join(f"{i}: {n}" for i, n in sorted(who.items())) or "–"
         print(f"| {outcome} | {count} | {on_goal} | {left} | {dist} | {agents} | {d} | {share} |")
+    print_stalls([e for e in endings if e["outcome"] == "time limit"])
+
+
+def print_stalls(stalled: List[Dict[str, object]]) -> None:
+    """Per agent, where the episodes that ran out of time left it (see :func:`stall`)."""
+    if not stalled:
+        return
+    teams_on_goal = Counter(sum(e["final_on_goal"]) for e in stalled)
+    n_agents = len(stalled[0]["final_on_goal"])
+    print(f"\n{len(stalled)} episodes at the time limit; agents on their goal at the end: "
+          + ", ".join(f"{k}: {teams_on_goal.get(k, 0)}" for k in range(n_agents + 1)))
+    print(f"\n| agent | on its goal at the end | BFS distance at the end (mean) | distinct cells in the last {TAIL} steps (mean) "
+          "| stood still (1 cell) | stepped back and forth (2 cells) |")
+    print("|---|---|---|---|---|---|")
+    for i in range(n_agents):
+        cells = [e["tail_cells"][i] for e in stalled]
+        print(f"| {i} | {sum(e['final_on_goal'][i] for e in stalled)} | {np.mean([e['final_distance'][i] for e in stalled]):.1f} "
+              f"| {np.mean(cells):.1f} | {cells.count(1)} | {cells.count(2)} |")
 
 
 if __name__ == "__main__":

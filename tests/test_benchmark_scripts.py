@@ -62,6 +62,29 @@ def test_formation_endings_accounts_for_every_episode(tmp_path):
     assert proc.returncode != 0 and "`benchmark archive` keeps no models" in proc.stderr
 
 
+def test_formation_endings_says_where_a_team_that_ran_out_of_time_stalled(monkeypatch):
+    monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
+    from formation_endings import LastMove, stall
+
+    from edrd_sb3.envs.formation import FormationEnv
+
+    stay, up, down, left, right = range(5)
+    env = LastMove(FormationEnv(maps=[np.zeros((5, 5), dtype=bool)], starts=[(0, 0), (0, 4), (4, 4)],
+                                goals=[(0, 0), (2, 4), (4, 2)], max_steps=6))
+    env.reset(seed=0)
+    agents = env.possible_agents
+    # agent 0 stands on its goal, agent 1 steps down and up (never arrives), agent 2 walks left twice and stops
+    for moves in [(stay, down, left), (stay, up, left), (stay, down, stay), (stay, up, stay), (stay, down, stay), (stay, up, stay)]:
+        *_, truncations, _ = env.step(dict(zip(agents, moves)))
+    assert all(truncations.values())
+    out = stall(env)
+    assert out["final_on_goal"] == [True, False, True]
+    assert out["final_distance"] == [0, 2, 0]
+    assert out["tail_cells"] == [1, 2, 2]  # cells after each of the 6 steps: agent 2 was at (4, 3), then (4, 2)
+    env.reset(seed=0)
+    assert env.trail == []  # a new episode starts a new trail
+
+
 def test_share_returns_names_how_formation_and_smax_episodes_end(monkeypatch):
     monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
     from share_returns import outcome
