@@ -151,6 +151,20 @@ def test_label_smoothing_keeps_the_discriminator_off_zero_and_one(team_env_facto
     assert smoothed["d_agent"] > 0.15 and smoothed["d_expert"] < 0.85, smoothed  # ... near its targets
 
 
+@pytest.mark.parametrize("min_feature_std", [1e-2, 1.0])
+def test_an_input_the_expert_never_varies_is_at_most_one_over_min_feature_std_out(team_env_factory, min_feature_std):
+    # the demos' expert always plays action 0, so the one-hot bit of action 1 has std 0 among its pairs
+    venv = edrd_env(team_env_factory, min_feature_std=min_feature_std)
+    discriminators = venv.reward_model.discriminators
+    obs = np.zeros((1, 3), dtype=np.float32)
+    expert_like, other = (discriminators.features(obs, np.array([a]), 0).numpy()[0] for a in (0, 1))
+    action_1_bit = 3 + 1
+    assert other[action_1_bit] == pytest.approx(1.0 / min_feature_std)
+    assert expert_like[action_1_bit] == pytest.approx(0.0)
+    with pytest.raises(ValueError, match="min_feature_std must be > 0"):
+        edrd_env(team_env_factory, min_feature_std=0.0)
+
+
 @pytest.mark.parametrize("algo", [PPO, A2C, RecurrentPPO])
 def test_learn_runs_with_every_algorithm_and_logs(team_env_factory, algo, tmp_path):
     venv = edrd_env(team_env_factory)

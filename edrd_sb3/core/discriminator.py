@@ -56,6 +56,11 @@ class DiscriminatorSet:
     :param label_smoothing: train towards ``1 - label_smoothing`` on expert pairs and
         ``label_smoothing`` on agent pairs (0: the paper's 1 / 0). Keeps D off 0 and 1 when it
         separates the two sets easily, so the shares are not ratios of near-zero scores.
+    :param min_feature_std: floor of the expert features' std in the input normalisation. A feature
+        the demonstrations hold (nearly) constant gets this std, so an agent input 1 away from the
+        expert's value is ``1 / min_feature_std`` standard deviations out (100 at the default): e.g. a
+        teammate in a view cell where the expert never has one, or a marine off the narrow band the
+        expert walks. D can then separate the two sets on that one feature. 1.0 caps it at one.
     :param device: torch device
     :param seed: seed of the initial weights (the global torch RNG is left untouched)
     """
@@ -72,6 +77,7 @@ class DiscriminatorSet:
         max_grad_norm: float = 1.0,
         grad_penalty: float = 10.0,
         label_smoothing: float = 0.0,
+        min_feature_std: float = 1e-2,
         device: str = "cpu",
         seed: Optional[int] = None,
     ):
@@ -89,10 +95,13 @@ class DiscriminatorSet:
         if not 0.0 <= label_smoothing < 0.5:
             raise ValueError(f"label_smoothing must be in [0, 0.5), got {label_smoothing}.")
         self.label_smoothing = float(label_smoothing)
+        if not min_feature_std > 0:
+            raise ValueError(f"min_feature_std must be > 0 (it divides the inputs), got {min_feature_std}.")
         self.device = th.device(device)
         self.n_types = len(expert_obs_by_type)
         stats = [
-            feature_statistics(self._raw_features(obs, act)) for obs, act in zip(expert_obs_by_type, expert_actions_by_type)
+            feature_statistics(self._raw_features(obs, act), min_feature_std)
+            for obs, act in zip(expert_obs_by_type, expert_actions_by_type)
         ]
         self.mean = th.as_tensor(np.stack([s["mean"] for s in stats]), device=self.device)
         self.std = th.as_tensor(np.stack([s["std"] for s in stats]), device=self.device)

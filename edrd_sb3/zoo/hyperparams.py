@@ -39,7 +39,9 @@ ZOO_KEYS = (
 # (DiscriminatorSet) and its buffer (EDRDRewardModel), and its training schedule (EDRDCallback).
 # The defaults are those of the constructors: written once, there.
 EDRD_WRAPPER_KEYS = ("mode", "sign_aware", "bonus_coef", "team_reduction", "uniform_mix")
-EDRD_MODEL_KEYS = ("net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty", "label_smoothing", "buffer_size")
+EDRD_MODEL_KEYS = (
+    "net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty", "label_smoothing", "min_feature_std", "buffer_size",
+)
 EDRD_CALLBACK_KEYS = ("n_updates", "batch_size", "train_every")
 
 
