@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-3m
+executor: local
+final_mean_team_return: 0.4687500244472176
+n_demos: null
+reward: edrd
+run_folder: /work/bench/smax_deadfix/smax-3m-mappo-edrd-s0/mappo/smax-3m_1
+seed: 0
+status: done
+updated: '2026-12-18T16:26:45Z'
+variant: default
+variant_args: []
+wall_time_s: 2261.1

@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-3m
+executor: local
+final_mean_team_return: 0.5166666945442557
+n_demos: null
+reward: edrd
+run_folder: /work/bench/smax_deadfix/smax-3m-mappo-edrd-s2/mappo/smax-3m_1
+seed: 2
+status: done
+updated: '2026-12-18T17:43:53Z'
+variant: default
+variant_args: []
+wall_time_s: 3441.0
