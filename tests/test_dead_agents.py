@@ -140,9 +140,10 @@ def test_the_share_tools_give_an_agent_that_died_no_share_and_split_r_among_the_
     np.testing.assert_allclose(shares.sum(axis=1), 1.0)
 
 
-def test_demonstrations_leave_out_the_pairs_of_agents_that_died(tmp_path):
-    """A dead unit's (zero observation, forced action) pair is the env's, not the expert's: training never shows the
-    discriminator such pairs of its agents, so the expert's side must not have them either (SMAX: 12 % of 3m's)."""
+def test_demonstrations_mark_the_pairs_of_agents_that_died_and_the_discriminator_keeps_them(tmp_path):
+    """A dead unit's (zero observation, forced action) pair is the env's, not the expert's: demos record which agents
+    lived and leave the dead pairs out on request (BC); the discriminator's expert side keeps them, as before they were
+    recorded (leaving them out cost SMAX 3m EDRD 50 points of win rate on two seeds)."""
     from edrd_sb3 import collect_demonstrations, load_demonstrations, save_demonstrations
     from edrd_sb3.core.reward_model import EDRDRewardModel
 
@@ -155,8 +156,9 @@ def test_demonstrations_leave_out_the_pairs_of_agents_that_died(tmp_path):
     assert len(pairs["obs"]) == len(pairs["actions"]) == living.sum() == 18
     assert len(loaded.pairs_of_agents([0])["obs"]) == 2  # agent_0 lived for the first step of each episode
     venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
+    assert len(loaded.pairs_of_agents(include_dead=True)["obs"]) == 30
     model = EDRDRewardModel.from_demonstrations(loaded, layout, venv.observation_space, venv.action_space)
-    assert sum(len(pairs["obs"]) for pairs in model.expert_pairs) == 18
+    assert sum(len(pairs["obs"]) for pairs in model.expert_pairs) == 30
 
 
 def test_demonstrations_with_a_misshapen_active_array_are_refused():

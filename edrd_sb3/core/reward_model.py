@@ -64,7 +64,7 @@ class EDRDRewardModel:
         **discriminator_kwargs: Any,
     ) -> "EDRDRewardModel":
         """
-        Build the model from demonstrations (anything with ``pairs_of_agents(agent_indices)``, e.g.
+        Build the model from demonstrations (anything with ``pairs_of_agents(agent_indices, include_dead=...)``, e.g.
         :class:`~edrd_sb3.data.demonstrations.Demonstrations`, already checked against the env).
 
         :param demonstrations: the expert's joint steps
@@ -75,8 +75,10 @@ class EDRDRewardModel:
         :param buffer_size: agent pairs kept (``None``: the default of :class:`EDRDRewardModel`)
         :param discriminator_kwargs: keyword arguments of :class:`DiscriminatorSet`
         """
+        # Dead agents' pairs stay on the expert side: leaving them out (which also shrinks the normalisation's
+        # std) cost EDRD on SMAX 3m 50 points of win rate on two seeds (docs/results.md, eighth sitting).
         expert_pairs = [
-            demonstrations.pairs_of_agents(np.flatnonzero(layout.agent_type_ids == t).tolist())
+            demonstrations.pairs_of_agents(np.flatnonzero(layout.agent_type_ids == t).tolist(), include_dead=True)
             for t in range(len(layout.type_names))
         ]
         discriminators = DiscriminatorSet(

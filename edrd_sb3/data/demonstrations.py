@@ -7,8 +7,9 @@ Envs with an action mask in the observation (:mod:`edrd_sb3.envs.action_mask`) k
 without it and the masks in the optional ``action_masks`` ``[N, n_agents, n_actions]`` (for
 behaviour cloning; the discriminator never sees them). Envs whose agents die keep which agents
 were alive in the optional ``active`` ``[N, n_agents]``: a dead agent's (zero or "stop-only")
-pair is the env's, not the expert's, so :meth:`Demonstrations.pairs_of_agents` leaves it out, as
-training leaves the dead agents' pairs out of what the discriminator learns from.
+pair is the env's, not the expert's, so :meth:`Demonstrations.pairs_of_agents` leaves it out unless
+asked (behaviour cloning); the discriminator's expert side keeps it (``include_dead``): leaving it out
+cost MAPPO + EDRD on SMAX 3m 50 points of win rate on two seeds (docs/results.md).
 """
 
 import json
@@ -89,21 +90,22 @@ class Demonstrations:
         return self.obs.shape[1]
 
     def pairs_of_agents(
-        self, agent_indices: Optional[Sequence[int]] = None, rows: Optional[np.ndarray] = None
+        self, agent_indices: Optional[Sequence[int]] = None, rows: Optional[np.ndarray] = None, include_dead: bool = False
     ) -> Dict[str, np.ndarray]:
         """
         (obs, action) pairs of the given agents in the given rows, flattened over rows, then agents;
-        the pairs of agents that were dead (``active``) are left out.
+        the pairs of agents that were dead (``active``) are left out unless ``include_dead``.
 
         :param agent_indices: the agents to keep (default: all)
         :param rows: boolean mask or indices of the rows (joint steps) to keep (default: all)
+        :param include_dead: keep the dead agents' pairs too
         :return: ``"obs"`` ``[n_pairs, *obs_shape]`` and ``"actions"`` ``[n_pairs, *act_shape]`` (and
             ``"action_masks"`` when the demos have them), ``n_pairs = n_rows * n_agents`` minus the dead
         """
         arrays = {"obs": self.obs, "actions": self.actions}
         if self.action_masks is not None:
             arrays["action_masks"] = self.action_masks
-        alive = np.ones(self.obs.shape[:2], dtype=bool) if self.active is None else self.active
+        alive = np.ones(self.obs.shape[:2], dtype=bool) if self.active is None or include_dead else self.active
         pairs = {}
         for key, array in {**arrays, "alive": alive}.items():
             if rows is not None:

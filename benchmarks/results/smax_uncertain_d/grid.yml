@@ -23,3 +23,7 @@ variants:
   - -params
   - edrd.uniform_mix:0.5
   name: mix50
+- args:
+  - -params
+  - edrd.min_feature_std:1.0
+  name: fstd1
