@@ -96,7 +96,8 @@ class DiscriminatorSet:
             raise ValueError(f"label_smoothing must be in [0, 0.5), got {label_smoothing}.")
         self.label_smoothing = float(label_smoothing)
         if not min_feature_std > 0:
-            raise ValueError(f"min_feature_std must be > 0 (it divides the inputs), got {min_feature_std}.")
+            raise ValueError(f"min_feature_std must be > 0 (it divides the inputs), got {min_feature_std}; use 0.01 (the default) "
+                             "or 1.0 to keep every input within one std of the expert's.")
         self.device = th.device(device)
         self.n_types = len(expert_obs_by_type)
         stats = [

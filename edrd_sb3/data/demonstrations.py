@@ -7,8 +7,8 @@ Envs with an action mask in the observation (:mod:`edrd_sb3.envs.action_mask`) k
 without it and the masks in the optional ``action_masks`` ``[N, n_agents, n_actions]`` (for
 behaviour cloning; the discriminator never sees them). Envs whose agents die keep which agents
 were alive in the optional ``active`` ``[N, n_agents]``: a dead agent's (zero or "stop-only")
-pair is the env's, not the expert's, so :meth:`Demonstrations.pairs_of_agents` leaves it out unless
-asked (behaviour cloning); the discriminator's expert side keeps it (``include_dead``): leaving it out
+pair is the env's, not the expert's, so :meth:`Demonstrations.pairs_of_agents` leaves it out by default
+(behaviour cloning); the discriminator's expert side asks for it (``include_dead=True``): leaving it out
 cost MAPPO + EDRD on SMAX 3m 50 points of win rate on two seeds (docs/results.md).
 """
 
@@ -100,7 +100,7 @@ class Demonstrations:
         :param rows: boolean mask or indices of the rows (joint steps) to keep (default: all)
         :param include_dead: keep the dead agents' pairs too
         :return: ``"obs"`` ``[n_pairs, *obs_shape]`` and ``"actions"`` ``[n_pairs, *act_shape]`` (and
-            ``"action_masks"`` when the demos have them), ``n_pairs = n_rows * n_agents`` minus the dead
+            ``"action_masks"`` when the demos have them), ``n_pairs = n_rows * n_agents`` minus the dead (unless ``include_dead``)
         """
         arrays = {"obs": self.obs, "actions": self.actions}
         if self.action_masks is not None:
