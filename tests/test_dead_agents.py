@@ -161,6 +161,28 @@ def test_demonstrations_mark_the_pairs_of_agents_that_died_and_the_discriminator
     assert sum(len(pairs["obs"]) for pairs in model.expert_pairs) == 30
 
 
+def test_dead_expert_pairs_says_whether_the_dead_go_into_ds_statistics_its_training_set_or_both():
+    from edrd_sb3 import collect_demonstrations
+    from edrd_sb3.core.reward_model import EDRDRewardModel
+
+    demos = collect_demonstrations(DyingTeamEnv, n_demos=10, expert=_Still(), progress=False)
+    venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
+
+    def build(choice):
+        return EDRDRewardModel.from_demonstrations(demos, layout, venv.observation_space, venv.action_space, dead_expert_pairs=choice)
+
+    models = {choice: build(choice) for choice in ("keep", "drop", "normalise_only", "train_only")}
+    n_trained = {choice: sum(len(p["obs"]) for p in m.expert_pairs) for choice, m in models.items()}
+    assert n_trained == {"keep": 30, "drop": 18, "normalise_only": 18, "train_only": 30}
+    mean = {choice: m.discriminators.mean.numpy() for choice, m in models.items()}
+    assert not np.allclose(mean["keep"], mean["drop"])  # the dead's zero observations pull the mean down
+    np.testing.assert_array_equal(mean["normalise_only"], mean["keep"])
+    np.testing.assert_array_equal(mean["train_only"], mean["drop"])
+    np.testing.assert_array_equal(models["normalise_only"].discriminators.std.numpy(), models["keep"].discriminators.std.numpy())
+    with pytest.raises(ValueError, match="Unknown dead_expert_pairs 'none'.*'keep' is the default"):
+        build("none")
+
+
 def test_demonstrations_with_a_misshapen_active_array_are_refused():
     from edrd_sb3.data.demonstrations import DemonstrationError, Demonstrations
 

@@ -16,6 +16,10 @@ from edrd_sb3.core.discriminator import DiscriminatorSet
 from edrd_sb3.core.layout import TeamLayout
 from edrd_sb3.core.pair_buffer import PairBuffer
 
+# Where the pairs of expert agents that were dead go (``EDRDRewardModel.from_demonstrations``): into D's input
+# normalisation statistics and its expert training set ("keep"), neither ("drop"), or only one of the two.
+DEAD_EXPERT_PAIRS = ("keep", "drop", "normalise_only", "train_only")
+
 
 class EDRDRewardModel:
     """
@@ -61,6 +65,7 @@ class EDRDRewardModel:
         action_space: spaces.Space,
         seed: Optional[int] = None,
         buffer_size: Optional[int] = None,
+        dead_expert_pairs: str = "keep",
         **discriminator_kwargs: Any,
     ) -> "EDRDRewardModel":
         """
@@ -73,19 +78,28 @@ class EDRDRewardModel:
         :param action_space: per-agent action space
         :param seed: seed of the initial weights and of the minibatch sampling
         :param buffer_size: agent pairs kept (``None``: the default of :class:`EDRDRewardModel`)
+        :param dead_expert_pairs: where the pairs of expert agents that were dead go: into D's input
+            normalisation and its expert training set (``"keep"``), neither (``"drop"``), or only one of them
+            (``"normalise_only"``, ``"train_only"``). On SMAX 3m "drop" cost EDRD 50 points of win rate on two
+            seeds (docs/results.md); demos without ``active`` have no dead pairs and all four are the same.
         :param discriminator_kwargs: keyword arguments of :class:`DiscriminatorSet`
         """
-        # Dead agents' pairs stay on the expert side: leaving them out (which also shrinks the normalisation's
-        # std) cost EDRD on SMAX 3m 50 points of win rate on two seeds (docs/results.md, eighth sitting).
-        expert_pairs = [
-            demonstrations.pairs_of_agents(np.flatnonzero(layout.agent_type_ids == t).tolist(), include_dead=True)
-            for t in range(len(layout.type_names))
-        ]
+        if dead_expert_pairs not in DEAD_EXPERT_PAIRS:
+            raise ValueError(f"Unknown dead_expert_pairs {dead_expert_pairs!r}; choose one of {DEAD_EXPERT_PAIRS} ('keep' is the default).")
+
+        def expert_side(include_dead: bool) -> List[Dict[str, np.ndarray]]:
+            return [
+                demonstrations.pairs_of_agents(np.flatnonzero(layout.agent_type_ids == t).tolist(), include_dead=include_dead)
+                for t in range(len(layout.type_names))
+            ]
+
+        normalised = expert_side(dead_expert_pairs in ("keep", "normalise_only"))
+        expert_pairs = expert_side(dead_expert_pairs in ("keep", "train_only"))
         discriminators = DiscriminatorSet(
             observation_space,
             action_space,
-            [p["obs"] for p in expert_pairs],
-            [p["actions"] for p in expert_pairs],
+            [p["obs"] for p in normalised],
+            [p["actions"] for p in normalised],
             seed=seed,
             **discriminator_kwargs,
         )

@@ -88,7 +88,7 @@ def build_reward_model(
     :param demonstrations: expert demonstrations (or the path of a ``.npz``)
     :param layout: slot layout of ``venv``
     :param seed: seed of the initial weights and of the minibatch sampling
-    :param reward_model_kwargs: ``buffer_size`` and the keyword arguments of
+    :param reward_model_kwargs: ``buffer_size``, ``dead_expert_pairs`` and the keyword arguments of
         :class:`~edrd_sb3.core.discriminator.DiscriminatorSet`
     """
     if isinstance(demonstrations, str):
@@ -128,7 +128,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
     :param eps: clipping of D away from 0 and 1
     :param seed: seed of a reward model built here
     :param verbose: 1 to print the resolved layout (agent types and their slots)
-    :param reward_model_kwargs: for a reward model built here: ``buffer_size`` and the arguments
+    :param reward_model_kwargs: for a reward model built here: ``buffer_size``, ``dead_expert_pairs`` and the arguments
         of :class:`~edrd_sb3.core.discriminator.DiscriminatorSet` (``grad_penalty``, ``net_arch``, ...)
     """
 

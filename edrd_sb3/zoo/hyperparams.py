@@ -41,6 +41,7 @@ ZOO_KEYS = (
 EDRD_WRAPPER_KEYS = ("mode", "sign_aware", "bonus_coef", "team_reduction", "uniform_mix")
 EDRD_MODEL_KEYS = (
     "net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty", "label_smoothing", "min_feature_std", "buffer_size",
+    "dead_expert_pairs",
 )
 EDRD_CALLBACK_KEYS = ("n_updates", "batch_size", "train_every")
 
@@ -52,8 +53,9 @@ def _defaults(function: Callable, keys: Iterable[str]) -> Dict[str, Any]:
 
 EDRD_DEFAULTS: Dict[str, Any] = {
     **_defaults(EDRDRewardWrapper.__init__, EDRD_WRAPPER_KEYS),
-    **_defaults(DiscriminatorSet.__init__, EDRD_MODEL_KEYS[:-1]),
-    **_defaults(EDRDRewardModel.__init__, EDRD_MODEL_KEYS[-1:]),
+    **_defaults(DiscriminatorSet.__init__, EDRD_MODEL_KEYS[:-2]),
+    **_defaults(EDRDRewardModel.__init__, ("buffer_size",)),
+    **_defaults(EDRDRewardModel.from_demonstrations, ("dead_expert_pairs",)),
     **_defaults(EDRDCallback.__init__, EDRD_CALLBACK_KEYS),
 }
 # The ``bc:`` block: behaviour-cloning warm start (defaults of edrd_sb3.sb3.behavior_cloning.behavior_clone).
