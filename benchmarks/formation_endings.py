@@ -59,15 +59,16 @@ class LastMove(BaseParallelWrapper):
 
 def stall(env: LastMove) -> Dict[str, object]:
     """Where each agent is at the end of an episode that ran out of time: on its goal or not, its BFS
-    distance to it, and how many distinct cells it visited in the last ``TAIL`` steps (1: it stood still,
-    2: it stepped back and forth)."""
+    distance to it, how many distinct cells it visited in the last ``TAIL`` steps (1: it stood still,
+    2: it stepped back and forth) and in how many of them it stood on its goal."""
     base = env.unwrapped
     goals = [tuple(g) for g in base.goals]
     last = env.trail[-1]
     tail = env.trail[-TAIL:]
     return {"final_on_goal": [cell == goal for cell, goal in zip(last, goals)],
             "final_distance": [int(base.goal_distances[i][cell]) for i, cell in enumerate(last)],
-            "tail_cells": [len({step[i] for step in tail}) for i in range(len(goals))]}
+            "tail_cells": [len({step[i] for step in tail}) for i in range(len(goals))],
+            "tail_on_goal": [sum(step[i] == goal for step in tail) / len(tail) for i, goal in enumerate(goals)]}
 
 
 def crasher(env: LastMove) -> Optional[int]:
@@ -165,12 +166,12 @@ def print_stalls(stalled: List[Dict[str, object]]) -> None:
     print(f"\n{len(stalled)} episodes at the time limit; agents on their goal at the end: "
           + ", ".join(f"{k}: {teams_on_goal.get(k, 0)}" for k in range(n_agents + 1)))
     print(f"\n| agent | on its goal at the end | BFS distance at the end (mean) | distinct cells in the last {TAIL} steps (mean) "
-          "| stood still (1 cell) | stepped back and forth (2 cells) |")
-    print("|---|---|---|---|---|---|")
+          f"| stood still (1 cell) | stepped back and forth (2 cells) | share of the last {TAIL} steps on its goal (mean) |")
+    print("|---|---|---|---|---|---|---|")
     for i in range(n_agents):
         cells = [e["tail_cells"][i] for e in stalled]
         print(f"| {i} | {sum(e['final_on_goal'][i] for e in stalled)} | {np.mean([e['final_distance'][i] for e in stalled]):.1f} "
-              f"| {np.mean(cells):.1f} | {cells.count(1)} | {cells.count(2)} |")
+              f"| {np.mean(cells):.1f} | {cells.count(1)} | {cells.count(2)} | {np.mean([e['tail_on_goal'][i] for e in stalled]):.2f} |")
 
 
 if __name__ == "__main__":

@@ -81,6 +81,7 @@ def test_formation_endings_says_where_a_team_that_ran_out_of_time_stalled(monkey
     assert out["final_on_goal"] == [True, False, True]
     assert out["final_distance"] == [0, 2, 0]
     assert out["tail_cells"] == [1, 2, 2]  # cells after each of the 6 steps: agent 2 was at (4, 3), then (4, 2)
+    np.testing.assert_allclose(out["tail_on_goal"], [1.0, 0.0, 5 / 6])  # an agent at its goal at the end may have just come
     env.reset(seed=0)
     assert env.trail == []  # a new episode starts a new trail
 
