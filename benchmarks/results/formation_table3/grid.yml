@@ -112,6 +112,7 @@ rewards:
 seeds:
 - 0
 - 1
+- 2
 train_args:
 - --verbose
 - '0'

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 66.36333333333334
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3/formation-32-0.05-rmappo-team-s2/rmappo/formation-32-0.05_1
+seed: 2
+status: done
+updated: '2026-12-18T19:42:14Z'
+variant: default
+variant_args: []
+wall_time_s: 1794.2
