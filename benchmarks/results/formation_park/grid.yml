@@ -1,7 +1,9 @@
 algos:
 - rmappo
+- recurrent_ppo
 envs:
 - formation-32-0.15
+- formation-32-0.05
 rewards:
 - team
 - edrd

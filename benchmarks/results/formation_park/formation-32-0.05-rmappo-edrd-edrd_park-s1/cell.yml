@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 39.34
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_park/formation-32-0.05-rmappo-edrd-edrd_park-s1/rmappo/formation-32-0.05_1
+seed: 1
+status: done
+updated: '2026-12-18T20:05:16Z'
+variant: edrd_park
+variant_args: []
+wall_time_s: 1944.4

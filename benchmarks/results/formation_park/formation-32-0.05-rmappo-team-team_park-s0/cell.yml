@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 67.59666666666666
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_park/formation-32-0.05-rmappo-team-team_park-s0/rmappo/formation-32-0.05_1
+seed: 0
+status: done
+updated: '2026-12-18T20:23:35Z'
+variant: team_park
+variant_args: []
+wall_time_s: 1192.2

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 69.75333333333334
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_park/formation-32-0.05-rmappo-team-team_park-s1/rmappo/formation-32-0.05_1
+seed: 1
+status: done
+updated: '2026-12-18T19:11:34Z'
+variant: team_park
+variant_args: []
+wall_time_s: 1919.5
