@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 67.1
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_park/formation-32-0.05-recurrent_ppo-team-team_park-s0/recurrent_ppo/formation-32-0.05_1
+seed: 0
+status: done
+updated: '2026-12-18T20:50:50Z'
+variant: team_park
+variant_args: []
+wall_time_s: 1251.8
