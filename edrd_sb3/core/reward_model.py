@@ -93,8 +93,9 @@ class EDRDRewardModel:
                 for t in range(len(layout.type_names))
             ]
 
-        normalised = expert_side(dead_expert_pairs in ("keep", "normalise_only"))
-        expert_pairs = expert_side(dead_expert_pairs in ("keep", "train_only"))
+        in_statistics, in_training = dead_expert_pairs in ("keep", "normalise_only"), dead_expert_pairs in ("keep", "train_only")
+        sides = {flag: expert_side(flag) for flag in {in_statistics, in_training}}  # one pass when both agree
+        normalised, expert_pairs = sides[in_statistics], sides[in_training]
         discriminators = DiscriminatorSet(
             observation_space,
             action_space,

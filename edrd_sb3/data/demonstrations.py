@@ -8,8 +8,9 @@ without it and the masks in the optional ``action_masks`` ``[N, n_agents, n_acti
 behaviour cloning; the discriminator never sees them). Envs whose agents die keep which agents
 were alive in the optional ``active`` ``[N, n_agents]``: a dead agent's (zero or "stop-only")
 pair is the env's, not the expert's, so :meth:`Demonstrations.pairs_of_agents` leaves it out by default
-(behaviour cloning); the discriminator's expert side asks for it (``include_dead=True``): leaving it out
-cost MAPPO + EDRD on SMAX 3m 50 points of win rate on two seeds (docs/results.md).
+(behaviour cloning); the discriminator's expert side asks for it (``include_dead=True``; where it goes is
+``EDRDRewardModel.from_demonstrations``' ``dead_expert_pairs``): leaving it out cost MAPPO + EDRD on SMAX 3m 50
+points of win rate on two seeds (docs/results.md).
 """
 
 import json

@@ -39,10 +39,8 @@ ZOO_KEYS = (
 # (DiscriminatorSet) and its buffer (EDRDRewardModel), and its training schedule (EDRDCallback).
 # The defaults are those of the constructors: written once, there.
 EDRD_WRAPPER_KEYS = ("mode", "sign_aware", "bonus_coef", "team_reduction", "uniform_mix")
-EDRD_MODEL_KEYS = (
-    "net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty", "label_smoothing", "min_feature_std", "buffer_size",
-    "dead_expert_pairs",
-)
+_DISCRIMINATOR_KEYS = ("net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty", "label_smoothing", "min_feature_std")
+EDRD_MODEL_KEYS = _DISCRIMINATOR_KEYS + ("buffer_size", "dead_expert_pairs")
 EDRD_CALLBACK_KEYS = ("n_updates", "batch_size", "train_every")
 
 
@@ -53,7 +51,7 @@ def _defaults(function: Callable, keys: Iterable[str]) -> Dict[str, Any]:
 
 EDRD_DEFAULTS: Dict[str, Any] = {
     **_defaults(EDRDRewardWrapper.__init__, EDRD_WRAPPER_KEYS),
-    **_defaults(DiscriminatorSet.__init__, EDRD_MODEL_KEYS[:-2]),
+    **_defaults(DiscriminatorSet.__init__, _DISCRIMINATOR_KEYS),
     **_defaults(EDRDRewardModel.__init__, ("buffer_size",)),
     **_defaults(EDRDRewardModel.from_demonstrations, ("dead_expert_pairs",)),
     **_defaults(EDRDCallback.__init__, EDRD_CALLBACK_KEYS),
