@@ -56,6 +56,9 @@ def make_parser() -> argparse.ArgumentParser:
     report.add_argument("--no-plots", action="store_true", help="tables only")
     report.add_argument("--curve-metric", nargs="+", default=[], metavar="METRIC",
                         help="also plot these env metrics' learning curves, e.g. success formation_loss")
+    report.add_argument("--bar-metric", nargs="+", default=[], metavar="METRIC",
+                        help="draw these final-evaluation metrics per variant and reward as bars (paper Fig. 7), "
+                             "e.g. success formation_loss")
     report.add_argument("--score", default=None, metavar="METRIC",
                         help="what the statistics (mean, IQM, P(EDRD > X)) are over, per run: the team return (default) "
                              "or an env metric of the final evaluation, e.g. success, win_rate, train_maps_success")
@@ -127,7 +130,8 @@ def main(argv: Optional[Sequence[str]] = None) -> Any:
         from edrd_sb3.zoo.report import write_report
 
         report = write_report(args.bench, args.output, reps=args.reps, plots=not args.no_plots, argv=argv,
-                              curve_metrics=args.curve_metric, score=args.score)
+                              curve_metrics=args.curve_metric, score=args.score,
+                              bar_metrics=args.bar_metric)
         print(report["markdown"])
         files = report["files"]
         print(f"Wrote {files['csv']}, {files['markdown']}" + "".join(f", {p}" for p in files["plots"]))

@@ -163,6 +163,36 @@ def test_report_statistics_over_an_env_metric(tmp_path):
     assert markdown.count("| method | seeds |") == 1
 
 
+def test_report_draws_final_metrics_per_variant_as_bars_like_fig7(tmp_path):
+    """--bar-metric success formation_loss: the paper's Fig. 7 (reward presets along x, one bar per reward)."""
+    bench = str(tmp_path / "bench")
+    for seed in range(2):
+        for reward in ("team", "edrd"):
+            for preset, success in (("R0", 0.9), ("R1", 0.1)):
+                if reward == "edrd" and preset == "R1" and seed == 1:
+                    continue  # a cell not run yet
+                cell = bm.Cell("formation-32-0.05", "rmappo", reward, bm.Variant(preset), seed)
+                fake_run(bench, cell, 50.0, 40.0)
+                paths = RunPaths(os.path.join(bench, cell.name, "rmappo", "formation-32-0.05_1"), "formation-32-0.05")
+                summary = yaml.safe_load(open(paths.summary))
+                summary["final_metrics"]["success"] = {"mean": success - 0.1 * seed, "std": 0.3}
+                summary["final_metrics"]["formation_loss"] = {"mean": 3.0 + seed + (reward == "edrd"), "std": 1.0}
+                open(paths.summary, "w").write(yaml.safe_dump(summary))
+    runs = report.find_runs(bench)
+    values = report.variant_metric_values(runs, "success")[("formation-32-0.05", "rmappo")]
+    assert list(values) == ["R0", "R1"]
+    assert values["R0"] == {"edrd": [0.9, 0.8], "team": [0.9, 0.8]}
+    assert values["R1"]["edrd"] == [0.1] and values["R1"]["team"] == pytest.approx([0.1, 0.0])
+    loss = report.variant_metric_values(runs, "formation_loss")[("formation-32-0.05", "rmappo")]
+    assert loss["R1"] == {"edrd": [4.0], "team": [3.0, 4.0]}
+    out = benchmark.main(["report", bench, "-o", str(tmp_path / "r"), "--reps", "200", "--score", "success",
+                          "--bar-metric", "success", "formation_loss"])
+    png = os.path.join(str(tmp_path / "r"), "bars_formation-32-0.05_rmappo.png")
+    assert png in out["files"]["plots"] and os.path.getsize(png) > 0
+    with pytest.raises(ValueError, match="No run has the score 'formation_los'"):
+        report.plot_variant_bars(runs, str(tmp_path), ["success", "formation_los"])
+
+
 def test_report_confidence_intervals_do_not_depend_on_numpys_global_seed():
     scores = {"a": np.array([0.2, 0.4, 0.3]).reshape(-1, 1)}
     intervals = []

@@ -397,11 +397,7 @@ def plot_learning_curves(runs: Sequence[Run], out_dir: str, reps: int = 2_000, m
         ax.set_ylabel("true team return" if metric is None else metric)
         ax.set_title(f"{env} ({algo}): mean ± 95% CI over seeds; * final evaluation")
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        path = os.path.join(out_dir, f"curves_{env}_{algo}{'' if metric is None else '_' + metric}.png")
-        fig.savefig(path, dpi=120)
-        plt.close(fig)
-        written.append(path)
+        written.append(_save_figure(plt, fig, os.path.join(out_dir, f"curves_{env}_{algo}{'' if metric is None else '_' + metric}.png")))
     return written
 
 
@@ -431,12 +427,68 @@ def plot_demo_count(runs: Sequence[Run], out_dir: str, reps: int = 2_000, score:
         ax.set_ylabel("final true team return" if score in (None, TEAM_RETURN) else f"final {score}")
         ax.set_title(f"{env} ({algo}): mean ± 95% CI over seeds")
         ax.legend()
-        fig.tight_layout()
-        path = os.path.join(out_dir, f"demo_count_{env}_{algo}.png")
-        fig.savefig(path, dpi=120)
-        plt.close(fig)
-        written.append(path)
+        written.append(_save_figure(plt, fig, os.path.join(out_dir, f"demo_count_{env}_{algo}.png")))
     return written
+
+
+def variant_metric_values(runs: Sequence[Run], metric: str) -> Dict[Tuple[str, str], Dict[str, Dict[str, List[float]]]]:
+    """(env, algo) -> variant -> reward -> the runs' final-evaluation means of ``metric`` (seeds in order);
+    runs without the metric are left out."""
+    key = score_keys(metric)[0]
+    values: Dict[Tuple[str, str], Dict[str, Dict[str, List[float]]]] = {}
+    for run in runs:
+        if run.row.get(key) is None:
+            continue
+        group = values.setdefault((run.row["env"], run.row["algo"]), {})
+        group.setdefault(str(run.row["variant"]), {}).setdefault(str(run.row["reward"]), []).append(float(run.row[key]))
+    return values
+
+
+def plot_variant_bars(runs: Sequence[Run], out_dir: str, metrics: Sequence[str], reps: int = 2_000) -> List[str]:
+    """``bars_<env>_<algo>.png`` (paper Fig. 7): one panel per env metric of the final evaluation (e.g.
+    ``success``, ``formation_loss``), the variants along x and one bar per reward: mean over seeds with a
+    95% bootstrap CI, each seed a dot. Returns the files written.
+
+    :raises ValueError: when no run has one of ``metrics`` (:func:`require_score`)
+    """
+    for metric in metrics:
+        require_score(runs, metric)
+    per_metric = {m: variant_metric_values(runs, m) for m in metrics}
+    written = []
+    for env, algo in dict.fromkeys(g for values in per_metric.values() for g in values):
+        plt = _pyplot()
+        fig, axes = plt.subplots(1, len(metrics), figsize=(4.5 * len(metrics), 4), squeeze=False)
+        for ax, metric in zip(axes[0], metrics):
+            variants = per_metric[metric].get((env, algo), {})
+            rewards = list(dict.fromkeys(r for by_reward in variants.values() for r in by_reward))
+            width, labelled = 0.8 / max(len(rewards), 1), set()
+            for j, reward in enumerate(rewards):
+                for i, by_reward in enumerate(variants.values()):
+                    if reward not in by_reward:
+                        continue
+                    seeds = np.asarray(by_reward[reward], dtype=np.float64)
+                    point, ci = _interval_estimates({reward: seeds[:, None]}, lambda s: np.array([np.mean(s)]), reps)
+                    x = i + (j - (len(rewards) - 1) / 2) * width
+                    ax.bar(x, point[reward][0], width, color=f"C{j}", alpha=0.6, label=None if reward in labelled else reward)
+                    labelled.add(reward)
+                    ax.errorbar([x], point[reward], yerr=[[point[reward][0] - ci[reward][0, 0]], [ci[reward][1, 0] - point[reward][0]]],
+                                color="k", capsize=3)
+                    ax.plot(np.full(len(seeds), x), seeds, "o", color=f"C{j}", markersize=4, markeredgecolor="k")
+            ax.set_xticks(range(len(variants)))
+            ax.set_xticklabels(list(variants), rotation=20)
+            ax.set_ylabel(f"final {metric}")
+            ax.legend(fontsize=8)
+        fig.suptitle(f"{env} ({algo}): mean ± 95% CI over seeds, dots: seeds")
+        written.append(_save_figure(plt, fig, os.path.join(out_dir, f"bars_{env}_{algo}.png")))
+    return written
+
+
+def _save_figure(plt: Any, fig: Any, path: str) -> str:
+    """Lay out, write and close ``fig``; return ``path``."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
 
 
 def _pyplot() -> Any:
@@ -448,7 +500,8 @@ def _pyplot() -> Any:
 
 
 def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None, reps: int = 10_000, plots: bool = True,
-                 argv: Sequence[str] = (), curve_metrics: Sequence[str] = (), score: Optional[str] = None) -> Dict[str, Any]:
+                 argv: Sequence[str] = (), curve_metrics: Sequence[str] = (), score: Optional[str] = None,
+                 bar_metrics: Sequence[str] = ()) -> Dict[str, Any]:
     """
     Write ``runs.csv``, ``report.md`` and the PNGs into ``out_dir`` (default: the first benchmark folder).
 
@@ -456,6 +509,7 @@ def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None
         ``grid.yml`` gives the reference values)
     :param curve_metrics: env metrics (e.g. ``success``) to plot learning curves of, besides the return
     :param score: the per-run number the statistics are over (:func:`markdown_tables`); default the team return
+    :param bar_metrics: env metrics to draw per variant and reward as bars (:func:`plot_variant_bars`, Fig. 7)
     :return: the files written and the runs found
     """
     from edrd_sb3.core.atomic import atomic_write_text
@@ -477,6 +531,7 @@ def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None
         plot_learning_curves(runs, out_dir)
         + [p for m in curve_metrics for p in plot_learning_curves(runs, out_dir, metric=m)]
         + plot_demo_count(runs, out_dir, score=score)
+        + (plot_variant_bars(runs, out_dir, bar_metrics) if bar_metrics else [])
     ) if plots else []
     return {"files": files, "runs": runs, "markdown": markdown}
 
