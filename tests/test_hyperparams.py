@@ -78,6 +78,10 @@ def test_code_in_overrides_is_rejected(text):
         ("edrd.n_updates:five", "edrd.n_updates.*number"),
         ("bc.val_fraction:[0.1]", "bc.val_fraction.*number"),
         ("edrd.net_arch:64", "edrd.net_arch.*list"),
+        # named choices are refused when the config is read, not after the demonstrations are collected
+        ("edrd.dead_expert_pairs:train", r"edrd.dead_expert_pairs.*'keep', 'drop', 'normalise_only', 'train_only'"),
+        ("edrd.loss:mse", r"edrd.loss.*'least_squares', 'bce'"),
+        ("edrd.mode:teams", r"edrd.mode.*'edrd', 'team'"),
     ],
 )
 def test_strings_that_parse_are_still_checked(override, match):

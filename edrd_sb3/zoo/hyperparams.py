@@ -21,8 +21,8 @@ import yaml
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.utils import LinearSchedule
 
-from edrd_sb3.core.discriminator import DiscriminatorSet
-from edrd_sb3.core.reward_model import EDRDRewardModel
+from edrd_sb3.core.discriminator import LOSSES, DiscriminatorSet
+from edrd_sb3.core.reward_model import DEAD_EXPERT_PAIRS, EDRDRewardModel
 from edrd_sb3.sb3 import policies
 from edrd_sb3.sb3.behavior_cloning import behavior_clone
 from edrd_sb3.sb3.callbacks import EDRDCallback
@@ -42,6 +42,9 @@ EDRD_WRAPPER_KEYS = ("mode", "sign_aware", "bonus_coef", "team_reduction", "unif
 _DISCRIMINATOR_KEYS = ("net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty", "label_smoothing", "min_feature_std")
 EDRD_MODEL_KEYS = _DISCRIMINATOR_KEYS + ("buffer_size", "dead_expert_pairs")
 EDRD_CALLBACK_KEYS = ("n_updates", "batch_size", "train_every")
+# Keys of the ``edrd:`` block that name one of a few choices: checked when the config is read, before any
+# demonstrations are collected.
+EDRD_CHOICES = {"mode": REWARD_MODES, "loss": LOSSES, "dead_expert_pairs": DEAD_EXPERT_PAIRS}
 
 
 def _defaults(function: Callable, keys: Iterable[str]) -> Dict[str, Any]:
@@ -266,9 +269,10 @@ def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
                 raise HyperparameterError(
                     f"`{block}.{key}` must be {expected} like its default {defaults[key]!r}, got {value!r}."
                 )
-    mode = hyperparams.get("edrd", {}).get("mode", "edrd")
-    if mode not in REWARD_MODES:
-        raise HyperparameterError(f"Unknown reward mode {mode!r}; choose one of {REWARD_MODES}.")
+    for key, choices in EDRD_CHOICES.items():
+        value = hyperparams.get("edrd", {}).get(key, EDRD_DEFAULTS[key])
+        if value not in choices:
+            raise HyperparameterError(f"Unknown `edrd.{key}` {value!r}; choose one of {choices}.")
     chunk_length = hyperparams.get("chunk_length", 0)
     if chunk_length != CHUNK_ROLLOUT and (isinstance(chunk_length, bool) or not isinstance(chunk_length, int) or chunk_length < 0):
         raise HyperparameterError(f"`chunk_length` must be a number of steps (0: whole episodes) or {CHUNK_ROLLOUT!r}, got {chunk_length!r}.")
