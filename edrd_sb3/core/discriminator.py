@@ -33,8 +33,8 @@ def action_features(actions: np.ndarray, action_space: spaces.Space) -> np.ndarr
     raise TypeError(f"Unsupported action space {action_space} for the discriminator.")
 
 
-def feature_statistics(features: np.ndarray, min_std: float = 1e-2) -> Dict[str, np.ndarray]:
-    """Mean and std (floored) of expert features, used to normalise every discriminator input."""
+def feature_statistics(features: np.ndarray, min_std: float) -> Dict[str, np.ndarray]:
+    """Mean and std (floored at ``min_std``, DiscriminatorSet's ``min_feature_std``) of expert features, used to normalise every discriminator input."""
     return {"mean": features.mean(axis=0).astype(np.float32), "std": np.maximum(features.std(axis=0), min_std).astype(np.float32)}
 
 
