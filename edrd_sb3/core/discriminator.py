@@ -34,7 +34,8 @@ def action_features(actions: np.ndarray, action_space: spaces.Space) -> np.ndarr
 
 
 def feature_statistics(features: np.ndarray, min_std: float) -> Dict[str, np.ndarray]:
-    """Mean and std (floored at ``min_std``, DiscriminatorSet's ``min_feature_std``) of expert features, used to normalise every discriminator input."""
+    """Mean and std (floored at ``min_std``: DiscriminatorSet's ``min_feature_std``) of expert features, used to
+    normalise every discriminator input."""
     return {"mean": features.mean(axis=0).astype(np.float32), "std": np.maximum(features.std(axis=0), min_std).astype(np.float32)}
 
 
