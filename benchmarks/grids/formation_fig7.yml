@@ -2,7 +2,7 @@
 # formation penalty, R2 sparse, R3 sparse + formation penalty (the env's reward_preset), EDRD vs MAPPO
 # (both with the centralised critic), 3 seeds; `report` tabulates success and formation loss per preset (one variant each).
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_fig7.yml -o bench/formation_fig7 --jobs 2
-#   python -m edrd_sb3.benchmark report bench/formation_fig7
+#   python -m edrd_sb3.benchmark report bench/formation_fig7 --score success --bar-metric success formation_loss
 envs: [formation-64-0.15]
 algos: [rmappo]   # the paper's MAPPO-GRU (feed-forward learners never reach the goal: docs/results.md#formation)
 rewards: [edrd, team]

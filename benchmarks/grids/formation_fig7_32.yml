@@ -4,7 +4,7 @@
 # R0 dense progress, R1 dense + formation penalty, R2 sparse, R3 sparse + formation penalty (reward_preset,
 # formation_coef 0.5), EDRD vs MAPPO (both rmappo), 3 seeds. R0 with the team reward is formation_park.yml's team_park.
 #   python -m edrd_sb3.benchmark run benchmarks/grids/formation_fig7_32.yml -o bench/formation_fig7_32 --jobs 2
-#   python -m edrd_sb3.benchmark report bench/formation_fig7_32 --score success --curve-metric success
+#   python -m edrd_sb3.benchmark report bench/formation_fig7_32 --score success --curve-metric success --bar-metric success formation_loss
 envs: [formation-32-0.05]
 algos: [rmappo]
 rewards: [team, edrd]
