@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 100.67666666666666
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_park/formation-64-0.15-rmappo-team-team_park-s0/rmappo/formation-64-0.15_1
+seed: 0
+status: done
+updated: '2026-12-20T06:01:00Z'
+variant: team_park
+variant_args: []
+wall_time_s: 7906.0
