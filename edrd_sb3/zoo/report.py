@@ -170,6 +170,12 @@ def _interval_estimates(scores: Dict[str, Any], func: Any, reps: int, seed: int 
         np.random.set_state(global_state)
 
 
+def _mean_and_error(values: np.ndarray, reps: int) -> Tuple[np.ndarray, List[List[float]]]:
+    """The mean of one value per seed as ``[mean]`` and its 95% bootstrap CI as matplotlib's ``yerr``."""
+    point, ci = _interval_estimates({"x": np.asarray(values, dtype=np.float64)[:, None]}, lambda s: np.array([np.mean(s)]), reps)
+    return point["x"], [[point["x"][0] - ci["x"][0, 0]], [ci["x"][1, 0] - point["x"][0]]]
+
+
 def method_statistics(
     scores: Dict[str, np.ndarray], references: Mapping[str, str], reps: int = 10_000, seed: int = 0
 ) -> Dict[str, Dict[str, Any]]:
@@ -389,8 +395,7 @@ def plot_learning_curves(runs: Sequence[Run], out_dir: str, reps: int = 2_000, m
             if not len(final):
                 continue
             x = float(np.mean([r.row["timesteps"] for r in rs]))
-            point, ci = _interval_estimates({method: final[:, None]}, lambda s: np.array([np.mean(s)]), reps)
-            ax.errorbar([x], point[method], yerr=[[point[method][0] - ci[method][0, 0]], [ci[method][1, 0] - point[method][0]]],
+            ax.errorbar([x], *_mean_and_error(final, reps),
                         fmt="*", color=colour, markersize=10, capsize=3,
                         label=None if len(timesteps) else f"{method} (n={len(final)})")
         ax.set_xlabel("timesteps")
@@ -467,12 +472,11 @@ def plot_variant_bars(runs: Sequence[Run], out_dir: str, metrics: Sequence[str],
                     if reward not in by_reward:
                         continue
                     seeds = np.asarray(by_reward[reward], dtype=np.float64)
-                    point, ci = _interval_estimates({reward: seeds[:, None]}, lambda s: np.array([np.mean(s)]), reps)
+                    mean, error = _mean_and_error(seeds, reps)
                     x = i + (j - (len(rewards) - 1) / 2) * width
-                    ax.bar(x, point[reward][0], width, color=f"C{j}", alpha=0.6, label=None if reward in labelled else reward)
+                    ax.bar(x, mean[0], width, color=f"C{j}", alpha=0.6, label=None if reward in labelled else reward)
                     labelled.add(reward)
-                    ax.errorbar([x], point[reward], yerr=[[point[reward][0] - ci[reward][0, 0]], [ci[reward][1, 0] - point[reward][0]]],
-                                color="k", capsize=3)
+                    ax.errorbar([x], mean, yerr=error, color="k", capsize=3)
                     ax.plot(np.full(len(seeds), x), seeds, "o", color=f"C{j}", markersize=4, markeredgecolor="k")
             ax.set_xticks(range(len(variants)))
             ax.set_xticklabels(list(variants), rotation=20)
