@@ -20,10 +20,18 @@ import argparse
 import os
 import shlex
 import sys
-from typing import Any, Dict, Optional, Sequence
+from typing import Any, Dict, Optional, Sequence, Tuple
 
 from edrd_sb3.zoo import benchmark as bm
 from edrd_sb3.zoo.errors import EXIT_SIGINT
+
+
+def variant_rename(text: str) -> Tuple[str, str]:
+    """``old=new`` of ``report --rename-variant``."""
+    old, sep, new = text.partition("=")
+    if not sep or not old.strip() or not new.strip():
+        raise argparse.ArgumentTypeError(f"{text!r}: write OLD=NEW, e.g. team_park=R0")
+    return old.strip(), new.strip()
 
 
 def make_parser() -> argparse.ArgumentParser:
@@ -62,6 +70,9 @@ def make_parser() -> argparse.ArgumentParser:
     report.add_argument("--score", default=None, metavar="METRIC",
                         help="what the statistics (mean, IQM, P(EDRD > X)) are over, per run: the team return (default) "
                              "or an env metric of the final evaluation, e.g. success, win_rate, train_maps_success")
+    report.add_argument("--rename-variant", nargs="+", default=[], type=variant_rename, metavar="OLD=NEW",
+                        help="report the runs of variant OLD as NEW, for one setting two grids named apart, "
+                             "e.g. team_park=R0")
 
     archive = sub.add_parser("archive", help="copy a benchmark folder's summaries and curves (no models) to commit them")
     archive.add_argument("bench", help="benchmark folder")
@@ -131,7 +142,7 @@ def main(argv: Optional[Sequence[str]] = None) -> Any:
 
         report = write_report(args.bench, args.output, reps=args.reps, plots=not args.no_plots, argv=argv,
                               curve_metrics=args.curve_metric, score=args.score,
-                              bar_metrics=args.bar_metric)
+                              bar_metrics=args.bar_metric, variant_names=dict(args.rename_variant))
         print(report["markdown"])
         files = report["files"]
         print(f"Wrote {files['csv']}, {files['markdown']}" + "".join(f", {p}" for p in files["plots"]))

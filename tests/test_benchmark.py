@@ -185,12 +185,30 @@ def test_report_draws_final_metrics_per_variant_as_bars_like_fig7(tmp_path):
     assert values["R1"]["edrd"] == [0.1] and values["R1"]["team"] == pytest.approx([0.1, 0.0])
     loss = report.variant_metric_values(runs, "formation_loss")[("formation-32-0.05", "rmappo")]
     assert loss["R1"] == {"edrd": [4.0], "team": [3.0, 4.0]}
+    slots = report.bar_slots({"R0": {"team": [0.9], "edrd": [0.8]}, "R1": {"edrd": [0.1], "team": [0.2]},
+                              "team_park": {"team": [0.9]}})
+    assert slots[("R0", "team")] == (-0.2, 0.4) and slots[("R0", "edrd")] == (0.2, 0.4)
+    assert slots[("R1", "team")] == (0.8, 0.4)  # one left-to-right order of rewards in every variant
+    assert slots[("team_park", "team")] == (2.0, 0.4)  # a variant with one reward sits on its tick
     out = benchmark.main(["report", bench, "-o", str(tmp_path / "r"), "--reps", "200", "--score", "success",
                           "--bar-metric", "success", "formation_loss"])
     png = os.path.join(str(tmp_path / "r"), "bars_formation-32-0.05_rmappo.png")
     assert png in out["files"]["plots"] and os.path.getsize(png) > 0
     with pytest.raises(ValueError, match="No run has the score 'formation_los'"):
         report.plot_variant_bars(runs, str(tmp_path), ["success", "formation_los"])
+    # another grid ran R0 with the team reward under the name team_park: --rename-variant files it under R0
+    park = str(tmp_path / "park")
+    for seed in range(3):
+        fake_run(park, bm.Cell("formation-32-0.05", "rmappo", "team", bm.Variant("team_park"), seed), 50.0, 40.0)
+    with pytest.raises(ValueError, match="is in both"):  # seeds 0-1 of team R0 are in the Fig. 7 folder already
+        report.find_runs_in([bench, park], {"team_park": "R0"})
+    merged = report.find_runs_in([str(tmp_path / "bench"), park], {"team_park": "R2"})
+    assert sorted({r.row["variant"] for r in merged}) == ["R0", "R1", "R2"]
+    out = benchmark.main(["report", bench, park, "-o", str(tmp_path / "r2"), "--reps", "200", "--no-plots",
+                          "--rename-variant", "team_park=R2"])
+    assert {r.row["variant"] for r in out["runs"]} == {"R0", "R1", "R2"}
+    with pytest.raises(SystemExit):
+        benchmark.main(["report", bench, "--rename-variant", "team_park"])
 
 
 def test_report_confidence_intervals_do_not_depend_on_numpys_global_seed():

@@ -84,20 +84,22 @@ def find_runs(bench: str) -> List[Run]:
     return runs
 
 
-def find_runs_in(benches: Sequence[str]) -> List[Run]:
+def find_runs_in(benches: Sequence[str], variant_names: Optional[Mapping[str, str]] = None) -> List[Run]:
     """
     The finished runs of several benchmark folders (e.g. an archive in the repo and this week's new seeds)
     as one list; ``run_folder`` then names the folder too.
 
+    :param variant_names: old -> new variant name, for runs of one setting that two grids named apart
+        (e.g. ``team_park`` of one grid is ``R0`` of the Fig. 7 grid)
     :raises ValueError: when two folders hold the same run (env, algo, method, seed)
     """
-    if len(benches) == 1:
-        return find_runs(benches[0])
     runs: List[Run] = []
     seen: Dict[Tuple[Any, ...], str] = {}
     for bench in benches:
         for run in find_runs(bench):
-            run.row["run_folder"] = os.path.join(bench, run.row["run_folder"])
+            if len(benches) > 1:
+                run.row["run_folder"] = os.path.join(bench, run.row["run_folder"])
+            run.row["variant"] = (variant_names or {}).get(run.row["variant"], run.row["variant"])
             key = (run.row["env"], run.row["algo"], run.method, run.row["seed"])
             if key in seen:
                 raise ValueError(
@@ -449,6 +451,20 @@ def variant_metric_values(runs: Sequence[Run], metric: str) -> Dict[Tuple[str, s
     return values
 
 
+def bar_slots(variants: Dict[str, Dict[str, List[float]]]) -> Dict[Tuple[str, str], Tuple[float, float]]:
+    """(x, width) of each (variant, reward) bar: the i-th variant's bars side by side around x = i, one
+    width for all (0.8 / the most rewards any variant has), so a variant run with one reward only sits on
+    its tick instead of in a gap beside it. Rewards keep one left-to-right order in every variant."""
+    rewards = list(dict.fromkeys(r for by_reward in variants.values() for r in by_reward))
+    width = 0.8 / max([len(by_reward) for by_reward in variants.values()] + [1])
+    slots = {}
+    for i, (variant, by_reward) in enumerate(variants.items()):
+        present = [r for r in rewards if r in by_reward]
+        for j, reward in enumerate(present):
+            slots[(variant, reward)] = (i + (j - (len(present) - 1) / 2) * width, width)
+    return slots
+
+
 def plot_variant_bars(runs: Sequence[Run], out_dir: str, metrics: Sequence[str], reps: int = 2_000) -> List[str]:
     """``bars_<env>_<algo>.png`` (paper Fig. 7): one panel per env metric of the final evaluation (e.g.
     ``success``, ``formation_loss``), the variants along x and one bar per reward: mean over seeds with a
@@ -466,18 +482,15 @@ def plot_variant_bars(runs: Sequence[Run], out_dir: str, metrics: Sequence[str],
         for ax, metric in zip(axes[0], metrics):
             variants = per_metric[metric].get((env, algo), {})
             rewards = list(dict.fromkeys(r for by_reward in variants.values() for r in by_reward))
-            width, labelled = 0.8 / max(len(rewards), 1), set()
-            for j, reward in enumerate(rewards):
-                for i, by_reward in enumerate(variants.values()):
-                    if reward not in by_reward:
-                        continue
-                    seeds = np.asarray(by_reward[reward], dtype=np.float64)
-                    mean, error = _mean_and_error(seeds, reps)
-                    x = i + (j - (len(rewards) - 1) / 2) * width
-                    ax.bar(x, mean[0], width, color=f"C{j}", alpha=0.6, label=None if reward in labelled else reward)
-                    labelled.add(reward)
-                    ax.errorbar([x], mean, yerr=error, color="k", capsize=3)
-                    ax.plot(np.full(len(seeds), x), seeds, "o", color=f"C{j}", markersize=4, markeredgecolor="k")
+            slots, labelled = bar_slots(variants), set()
+            for (variant, reward), (x, width) in slots.items():
+                j = rewards.index(reward)
+                seeds = np.asarray(variants[variant][reward], dtype=np.float64)
+                mean, error = _mean_and_error(seeds, reps)
+                ax.bar(x, mean[0], width, color=f"C{j}", alpha=0.6, label=None if reward in labelled else reward)
+                labelled.add(reward)
+                ax.errorbar([x], mean, yerr=error, color="k", capsize=3)
+                ax.plot(np.full(len(seeds), x), seeds, "o", color=f"C{j}", markersize=4, markeredgecolor="k")
             ax.set_xticks(range(len(variants)))
             ax.set_xticklabels(list(variants), rotation=20)
             ax.set_ylabel(f"final {metric}")
@@ -505,7 +518,7 @@ def _pyplot() -> Any:
 
 def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None, reps: int = 10_000, plots: bool = True,
                  argv: Sequence[str] = (), curve_metrics: Sequence[str] = (), score: Optional[str] = None,
-                 bar_metrics: Sequence[str] = ()) -> Dict[str, Any]:
+                 bar_metrics: Sequence[str] = (), variant_names: Optional[Mapping[str, str]] = None) -> Dict[str, Any]:
     """
     Write ``runs.csv``, ``report.md`` and the PNGs into ``out_dir`` (default: the first benchmark folder).
 
@@ -514,13 +527,14 @@ def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None
     :param curve_metrics: env metrics (e.g. ``success``) to plot learning curves of, besides the return
     :param score: the per-run number the statistics are over (:func:`markdown_tables`); default the team return
     :param bar_metrics: env metrics to draw per variant and reward as bars (:func:`plot_variant_bars`, Fig. 7)
+    :param variant_names: old -> new variant name (:func:`find_runs_in`)
     :return: the files written and the runs found
     """
     from edrd_sb3.core.atomic import atomic_write_text
     from edrd_sb3.zoo.experiment import git_commit
 
     benches = [bench] if isinstance(bench, str) else list(bench)
-    runs = find_runs_in(benches)
+    runs = find_runs_in(benches, variant_names)
     if not runs:
         raise FileNotFoundError(f"No finished runs (summary.yml with interrupted: null) under {', '.join(map(repr, benches))}.")
     out_dir = out_dir or benches[0]
