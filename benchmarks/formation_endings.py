@@ -139,7 +139,8 @@ def main() -> None:
 
     print(f"{model_path}: {n_maps} episodes, map k of the {args.pool!r} pool in episode k, env kwargs {kwargs}")
     print(f"goals of agents 0..{len(env.possible_agents) - 1}: {env.unwrapped.goals.tolist()}\n")
-    print("| ending | episodes | agents on goal before (mean) | an agent left its goal | mean goal distance before "
+    left_column = "an agent chose to leave its goal (park kept it)" if env.unwrapped.park_on_goal else "an agent left its goal"
+    print(f"| ending | episodes | agents on goal before (mean) | {left_column} | mean goal distance before "
           "| crashing agent: episodes | D crasher / teammates | crasher's share of the step's reward |")
     print("|---|---|---|---|---|---|---|---|")
     for outcome, count in sorted(Counter(e["outcome"] for e in endings).items(), key=lambda kv: -kv[1]):
