@@ -6,6 +6,7 @@ rewards:
 - team
 seeds:
 - 0
+- 1
 train_args:
 - --verbose
 - '0'
@@ -22,3 +23,7 @@ variants:
   - --env-kwargs
   - reward_preset:R3
   name: R3
+- args:
+  - --env-kwargs
+  - reward_preset:R2
+  name: R2

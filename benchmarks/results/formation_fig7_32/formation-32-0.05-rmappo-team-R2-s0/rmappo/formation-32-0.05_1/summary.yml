@@ -1,0 +1,60 @@
+algo: rmappo
+best_mean_team_return: 0.0
+commit: a43289b
+env: formation-32-0.05
+final_eval_env_kwargs:
+  map_pool: eval
+  park_on_goal: true
+  reward_preset: R2
+final_eval_episodes: 100
+final_eval_maps: each
+final_mean_team_return: 0.0
+final_metrics:
+  agents_on_goal:
+    mean: 0.0
+    std: 0.0
+  collision:
+    mean: 0.0
+    std: 0.0
+  collisions:
+    mean: 0.0
+    std: 0.0
+  ep_length:
+    mean: 128.0
+    std: 0.0
+  formation_loss:
+    mean: 7.851222586614785
+    std: 1.390380166908938
+  makespan:
+    mean: 128.0
+    std: 0.0
+  mean_goal_distance:
+    mean: 39.04333333333334
+    std: 3.263486547305572
+  mean_step_reward:
+    mean: 0.0
+    std: 0.0
+  success:
+    mean: 0.0
+    std: 0.0
+  train_maps_collision:
+    mean: 0.0
+    std: 0.0
+  train_maps_success:
+    mean: 0.0
+    std: 0.0
+  train_maps_team_return:
+    mean: 0.0
+    std: 0.0
+final_std_team_return: 0.0
+final_train_maps_team_return: 0.0
+interrupted: null
+model: /work/bench/formation_fig7_32/formation-32-0.05-rmappo-team-R2-s0/rmappo/formation-32-0.05_1/formation-32-0.05.zip
+n_timesteps: 2000000
+num_timesteps: 2004480
+reward: team
+run_folder: /work/bench/formation_fig7_32/formation-32-0.05-rmappo-team-R2-s0/rmappo/formation-32-0.05_1
+seed: 0
+sitting_wall_time_s: 2804.2
+timesteps_per_s: 714.8
+wall_time_s: 2804.2
