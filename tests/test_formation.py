@@ -385,7 +385,8 @@ def test_final_infos_say_how_close_an_unfinished_team_got():
 
 def test_park_on_goal_keeps_an_arrived_agent_in_place():
     def first_agent_after(park, action):
-        env = FormationEnv(map_size=32, obstacle_density=0.05, park_on_goal=park)
+        kwargs = {} if park is None else {"park_on_goal": park}  # None: the default, which parks (docs/formation.md)
+        env = FormationEnv(map_size=32, obstacle_density=0.05, **kwargs)
         env.reset(seed=0)
         env._pos = [env._goal_list[0]] + list(env._pos[1:])  # agent 0 has arrived
         env.step({a: action if i == 0 else 0 for i, a in enumerate(env.possible_agents)})
@@ -393,7 +394,7 @@ def test_park_on_goal_keeps_an_arrived_agent_in_place():
 
     moving = [a for a in range(1, 5) if first_agent_after(False, a)[0] != first_agent_after(False, a)[1]]
     assert moving, "some move must take agent 0 off its goal without parking"
-    assert all(first_agent_after(True, a)[0] == first_agent_after(True, a)[1] for a in moving)
+    assert all(first_agent_after(park, a)[0] == first_agent_after(park, a)[1] for a in moving for park in (True, None))
 
 
 def test_without_end_on_collision_a_collision_blocks_the_move_and_the_episode_goes_on():

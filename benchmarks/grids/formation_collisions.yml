@@ -8,7 +8,8 @@ envs: [formation-32-0.15]
 algos: [rmappo]
 rewards: [edrd, uniform]
 seeds: [0]
-train_args: [--verbose, "0", --save-freq, "500000"]
+# park_on_goal:False: measured before park became the default (its archive is park-off)
+train_args: [--verbose, "0", --save-freq, "500000", --env-kwargs, "park_on_goal:False"]
 variants:
   - name: default
   - name: eq20

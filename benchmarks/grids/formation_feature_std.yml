@@ -13,4 +13,5 @@ rewards: [edrd]
 variants:
   - {name: fstd1, args: [-params, "edrd.min_feature_std:1.0"]}
 seeds: [0, 1, 2]
-train_args: [--verbose, "0", --save-freq, "500000"]
+# park_on_goal:False: measured before park became the default (its archive is park-off)
+train_args: [--verbose, "0", --save-freq, "500000", --env-kwargs, "park_on_goal:False"]

@@ -9,7 +9,8 @@ envs: [formation-32-0.15]
 algos: [rmappo]
 rewards: [team, edrd]
 seeds: [0, 1, 2]
-train_args: [--verbose, "0", --save-freq, "500000", --env-kwargs, "n_maps:100000"]
+# park_on_goal:False: measured before park became the default (its archive is park-off)
+train_args: [--verbose, "0", --save-freq, "500000", --env-kwargs, "n_maps:100000", --env-kwargs, "park_on_goal:False"]
 variants:
   - name: fresh
     rewards: [team]

@@ -14,4 +14,5 @@ rewards: [team, edrd]
 variants:
   - {name: g50, args: [--env-kwargs, "goal_reward:50"]}
 seeds: [0, 1, 2]
-train_args: [--verbose, "0", --save-freq, "500000"]
+# park_on_goal:False: measured before park became the default (its archive is park-off)
+train_args: [--verbose, "0", --save-freq, "500000", --env-kwargs, "park_on_goal:False"]

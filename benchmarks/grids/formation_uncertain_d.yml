@@ -13,7 +13,8 @@ envs: [formation-32-0.15]
 algos: [rmappo]
 rewards: [edrd]
 seeds: [0, 1]
-train_args: [--verbose, "0", --save-freq, "500000"]
+# park_on_goal:False: measured before park became the default (its archive is park-off)
+train_args: [--verbose, "0", --save-freq, "500000", --env-kwargs, "park_on_goal:False"]
 variants:
   - name: smooth25
     args: [-params, "edrd.label_smoothing:0.25"]

@@ -169,8 +169,8 @@ class FormationEnv(ParallelEnv):
     :param render_mode: ``None`` or ``"rgb_array"``
     :param goal_reward: bonus ``G`` when the team reaches the goal
     :param park_on_goal: an agent standing on its goal cell stays there whatever its action (as in
-        MAPF executions), so the team only has to bring the others in; ``False`` (the default until
-        measured): every agent keeps moving until all stand on their goals at once
+        MAPF executions, the default: docs/formation.md), so the team only has to bring the others in;
+        ``False``: every agent keeps moving until all stand on their goals at once
     :param collision_penalty: penalty ``C`` on a collision (a positive number)
     :param end_on_collision: a collision ends the episode (the paper: "the round ends when the agents
         reach the target position or hit an object"); ``False``: the move is blocked (nobody moves),
@@ -198,7 +198,7 @@ class FormationEnv(ParallelEnv):
         seed: int = 0,
         render_mode: Optional[str] = None,
         goal_reward: float = 10.0,
-        park_on_goal: bool = False,
+        park_on_goal: bool = True,
         collision_penalty: float = 10.0,
         end_on_collision: bool = True,
         formation_coef: float = 0.5,
