@@ -7,6 +7,7 @@ envs: [formation-64-0.15]
 algos: [rmappo]   # the paper's MAPPO-GRU (feed-forward learners never reach the goal: docs/results.md#formation)
 rewards: [edrd, team]
 seeds: [0, 1, 2]
+# follows FormationEnv's default park_on_goal:True (since 2026-12-20); cells archived before that ran park off
 train_args: [--verbose, "0", --save-freq, "500000"]
 variants:
   - {name: R0, args: [--env-kwargs, "reward_preset:R0"]}

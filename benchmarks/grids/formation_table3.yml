@@ -14,6 +14,7 @@ rewards: [edrd, team]
 exclude:
   - {algo: recurrent_ppo, reward: edrd}   # the paper's EDRD is built on MAPPO
 seeds: [0, 1, 2]
+# follows FormationEnv's default park_on_goal:True (since 2026-12-20); cells archived before that ran park off
 train_args: [--verbose, "0", --save-freq, "500000"]
 reference:
   source: paper Table 3

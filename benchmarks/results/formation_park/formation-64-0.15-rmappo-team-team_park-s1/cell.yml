@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 80.29333333333334
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_park/formation-64-0.15-rmappo-team-team_park-s1/rmappo/formation-64-0.15_1
+seed: 1
+status: done
+updated: '2026-12-20T08:32:38Z'
+variant: team_park
+variant_args: []
+wall_time_s: 7849.7
