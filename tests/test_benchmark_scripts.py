@@ -47,6 +47,7 @@ def test_formation_endings_accounts_for_every_episode(tmp_path):
                 "-params", "n_envs:1", "n_steps:32", "batch_size:32", "n_epochs:1", "n_demos:16"])
     out = run_script("formation_endings.py", str(tmp_path), "--pool", "train")
     assert "3 episodes, map k of the 'train' pool" in out
+    assert "| an agent chose to leave its goal (park kept it) |" in out  # the default parks: the env kept it on its goal
     rows = [line.split("|") for line in out.splitlines() if re.match(r"\| (goal|collision: \w+|time limit) \|", line)]
     assert sum(int(row[2]) for row in rows) == 3
     for row in rows:  # a crash into the border or an obstacle is scored by the run's discriminator
