@@ -200,7 +200,7 @@ def test_report_draws_final_metrics_per_variant_as_bars_like_fig7(tmp_path):
     park = str(tmp_path / "park")
     for seed in range(3):
         fake_run(park, bm.Cell("formation-32-0.05", "rmappo", "team", bm.Variant("team_park"), seed), 50.0, 40.0)
-    with pytest.raises(ValueError, match="is in both"):  # seeds 0-1 of team R0 are in the Fig. 7 folder already
+    with pytest.raises(ValueError, match="is in both.*rename that variant"):  # seeds 0-1 of team R0 are there already
         report.find_runs_in([bench, park], {"team_park": "R0"})
     merged = report.find_runs_in([bench, park], {"team_park": "R2"})
     assert sorted({r.row["variant"] for r in merged}) == ["R0", "R1", "R2"]

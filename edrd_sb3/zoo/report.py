@@ -102,8 +102,9 @@ def find_runs_in(benches: Sequence[str], variant_names: Optional[Mapping[str, st
             run.row["variant"] = (variant_names or {}).get(run.row["variant"], run.row["variant"])
             key = (run.row["env"], run.row["algo"], run.method, run.row["seed"])
             if key in seen:
+                renamed = " (or rename that variant to a name the other folder does not use)" if variant_names else ""
                 raise ValueError(
-                    f"{key} is in both {seen[key]!r} and {run.row['run_folder']!r}: give each run to one folder only."
+                    f"{key} is in both {seen[key]!r} and {run.row['run_folder']!r}: give each run to one folder only{renamed}."
                 )
             seen[key] = run.row["run_folder"]
             runs.append(run)
