@@ -58,6 +58,16 @@ def test_env_kwargs_override_defaults_and_typos_are_caught():
         make_parallel_env("spread", {"n": 4})
 
 
+def test_resolved_env_kwargs_layer_factory_defaults_spec_defaults_and_overrides(team_env_factory):
+    from edrd_sb3.envs.registry import resolved_env_kwargs
+
+    resolved = resolved_env_kwargs("spread", {"N": 4})
+    assert resolved["N"] == 4 and resolved["local_ratio"] == 0.0 and resolved["max_cycles"] == 25
+    assert resolved_env_kwargs("spread")["N"] == 3
+    assert resolved_env_kwargs(lambda size=5, name="x", obj=object(): None, {"size": 7}) == {"size": 7, "name": "x"}
+    assert resolved_env_kwargs(team_env_factory()) == {}  # an instance: nothing to resolve
+
+
 def test_heterogeneous_env_is_padded_to_common_spaces():
     env = make_parallel_env("communication")
     assert env.observation_space("speaker_0") == env.observation_space("listener_0")

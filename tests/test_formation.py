@@ -325,6 +325,11 @@ def test_train_scores_its_final_model_on_held_out_maps(tmp_path):
          "--eval-freq", "0", "--final-eval-episodes", "1", "-params", "n_envs:1", "n_steps:32", "batch_size:32", "n_epochs:1"]
     )
     assert summary["final_eval_env_kwargs"] == {"map_pool": "eval"}
+    # the run records the env it trained on with every default resolved, so a later default change cannot hide it
+    record = yaml.safe_load((tmp_path / "ppo" / "formation-32-0.15_1" / "summary.yml").read_text(encoding="utf-8"))
+    built = record["env_kwargs_resolved"]
+    assert built["map_size"] == 32 and built["obstacle_density"] == 0.15 and built["park_on_goal"] is True
+    assert built["map_pool"] == "train" and "maps" in built and built["maps"] is None
 
 
 @pytest.mark.parametrize("maps", ["each", "drawn"])

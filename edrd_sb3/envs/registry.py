@@ -8,6 +8,7 @@ An env is named either by its registry name (``"spread"``, or one registered by 
 import dataclasses
 import difflib
 import importlib
+import inspect
 import re
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
@@ -214,6 +215,39 @@ def evaluation_env_kwargs(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = N
     """The env kwargs for evaluating on held-out episodes: the spec's ``eval_kwargs`` under ``env_kwargs``."""
     spec = env_spec_or_none(env)
     return {**(spec.eval_kwargs if spec is not None else {}), **(env_kwargs or {})}
+
+
+def resolved_env_kwargs(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
+    """
+    Every keyword argument the env is built with: the factory's own defaults, then the spec's
+    ``default_kwargs``, then ``env_kwargs``. Recorded with a run, so a later change of a default
+    (e.g. the formation world's ``park_on_goal``) does not hide what the run trained on.
+    Only plain values (numbers, strings, booleans, ``None`` and lists of them) are kept.
+
+    :param env: a registry name, an import path or a factory (an env instance gives ``{}``)
+    :param env_kwargs: the user's overrides
+    """
+    spec = env_spec_or_none(env)
+    factory = spec.factory if spec is not None else env
+    if isinstance(env, ParallelEnv) or not callable(factory):
+        return {}
+    try:
+        parameters = inspect.signature(factory).parameters.values()
+    except (TypeError, ValueError):  # a builtin or C callable without a signature
+        parameters = []
+    defaults = {p.name: p.default for p in parameters if p.default is not inspect.Parameter.empty}
+    merged = {**defaults, **(spec.default_kwargs if spec is not None else {}), **(env_kwargs or {})}
+    return {k: _plain(v) for k, v in merged.items() if _is_plain(v)}
+
+
+def _is_plain(value: Any) -> bool:
+    if isinstance(value, (list, tuple)):
+        return all(_is_plain(v) for v in value)
+    return value is None or isinstance(value, (bool, int, float, str))
+
+
+def _plain(value: Any) -> Any:
+    return [_plain(v) for v in value] if isinstance(value, (list, tuple)) else value
 
 
 def make_parallel_env(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = None) -> ParallelEnv:

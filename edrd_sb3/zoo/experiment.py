@@ -27,7 +27,14 @@ from edrd_sb3.core.atomic import atomic_write_text
 from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.demonstrations import DemonstrationError, Demonstrations, load_demonstrations, save_demonstrations
 from edrd_sb3.data.recorder import collect_demonstrations, successful_note
-from edrd_sb3.envs.registry import evaluation_env_kwargs, env_folder_name, get_env_spec, import_env_modules, list_envs
+from edrd_sb3.envs.registry import (
+    evaluation_env_kwargs,
+    env_folder_name,
+    get_env_spec,
+    import_env_modules,
+    list_envs,
+    resolved_env_kwargs,
+)
 from edrd_sb3.envs.action_mask import mask_slice
 from edrd_sb3.sb3.action_mask import ActionMaskMixin, ActionMaskVecNormalize
 from edrd_sb3.sb3.behavior_cloning import BCResult, CriticWarmupCallback, behavior_clone
@@ -439,6 +446,8 @@ class ExperimentManager:
             "algo": args.algo,
             "env": args.env,
             "reward": self.hyperparams["edrd"]["mode"],
+            # what the env was built with, defaults included (a default may change after the run)
+            "env_kwargs_resolved": resolved_env_kwargs(args.env, self.env_kwargs),
             "num_timesteps": int(model.num_timesteps),
             "n_timesteps": self.n_timesteps,
             # every sitting of the run so far (a resumed run adds the time of the run it continues)
