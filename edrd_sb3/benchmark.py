@@ -72,7 +72,9 @@ def make_parser() -> argparse.ArgumentParser:
                              "or an env metric of the final evaluation, e.g. success, win_rate, train_maps_success")
     report.add_argument("--rename-variant", nargs="+", default=[], type=variant_rename, metavar="OLD=NEW",
                         help="report the runs of variant OLD as NEW, for one setting two grids named apart, "
-                             "e.g. team_park=R0")
+                             "e.g. team_park=R0 (=default: no variant)")
+    report.add_argument("--env", nargs="+", default=None, metavar="ENV",
+                        help="report only these envs' runs (tables and PNGs), e.g. formation-32-0.05")
 
     archive = sub.add_parser("archive", help="copy a benchmark folder's summaries and curves (no models) to commit them")
     archive.add_argument("bench", help="benchmark folder")
@@ -142,7 +144,8 @@ def main(argv: Optional[Sequence[str]] = None) -> Any:
 
         report = write_report(args.bench, args.output, reps=args.reps, plots=not args.no_plots, argv=argv,
                               curve_metrics=args.curve_metric, score=args.score,
-                              bar_metrics=args.bar_metric, variant_names=dict(args.rename_variant))
+                              bar_metrics=args.bar_metric, variant_names=dict(args.rename_variant),
+                              envs=args.env)
         print(report["markdown"])
         files = report["files"]
         print(f"Wrote {files['csv']}, {files['markdown']}" + "".join(f", {p}" for p in files["plots"]))

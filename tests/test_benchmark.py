@@ -207,6 +207,14 @@ def test_report_draws_final_metrics_per_variant_as_bars_like_fig7(tmp_path):
     out = benchmark.main(["report", bench, park, "-o", str(tmp_path / "r2"), "--reps", "200", "--no-plots",
                           "--rename-variant", "team_park=R2"])
     assert {r.row["variant"] for r in out["runs"]} == {"R0", "R1", "R2"}
+    # a merged folder holds another env too: --env keeps the report (tables and PNGs) to the one asked for
+    fake_run(park, bm.Cell("formation-64-0.15", "rmappo", "team", bm.Variant("team_park"), 0), 50.0, 40.0)
+    out = benchmark.main(["report", bench, park, "-o", str(tmp_path / "r3"), "--reps", "200", "--rename-variant",
+                          "team_park=R2", "--env", "formation-32-0.05"])
+    assert {r.row["env"] for r in out["runs"]} == {"formation-32-0.05"} and "formation-64-0.15" not in out["markdown"]
+    assert not [p for p in os.listdir(tmp_path / "r3") if "64" in p]
+    with pytest.raises(ValueError, match="No finished run of 'formation-32-0.5'; the runs are of: formation-32-0.05, formation-64"):
+        benchmark.main(["report", bench, park, "--no-plots", "--rename-variant", "team_park=R2", "--env", "formation-32-0.5"])
     with pytest.raises(SystemExit):
         benchmark.main(["report", bench, "--rename-variant", "team_park"])
 

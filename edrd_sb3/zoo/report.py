@@ -112,6 +112,19 @@ def find_runs_in(benches: Sequence[str], variant_names: Optional[Mapping[str, st
     return runs
 
 
+def runs_of_envs(runs: Sequence[Run], envs: Sequence[str]) -> List[Run]:
+    """
+    The runs of ``envs`` only (a merged report about one setting).
+
+    :raises ValueError: naming the envs the runs have, when one of ``envs`` has no run
+    """
+    found = sorted({str(run.row["env"]) for run in runs})
+    missing = [env for env in envs if env not in found]
+    if missing:
+        raise ValueError(f"No finished run of {', '.join(map(repr, missing))}; the runs are of: {', '.join(found)}.")
+    return [run for run in runs if run.row["env"] in envs]
+
+
 def write_csv(path: str, runs: Sequence[Run]) -> str:
     """One row per run; metric columns are the union over runs (blank where a run has none)."""
     from edrd_sb3.core.atomic import atomic_path
@@ -519,7 +532,8 @@ def _pyplot() -> Any:
 
 def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None, reps: int = 10_000, plots: bool = True,
                  argv: Sequence[str] = (), curve_metrics: Sequence[str] = (), score: Optional[str] = None,
-                 bar_metrics: Sequence[str] = (), variant_names: Optional[Mapping[str, str]] = None) -> Dict[str, Any]:
+                 bar_metrics: Sequence[str] = (), variant_names: Optional[Mapping[str, str]] = None,
+                 envs: Optional[Sequence[str]] = None) -> Dict[str, Any]:
     """
     Write ``runs.csv``, ``report.md`` and the PNGs into ``out_dir`` (default: the first benchmark folder).
 
@@ -529,6 +543,7 @@ def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None
     :param score: the per-run number the statistics are over (:func:`markdown_tables`); default the team return
     :param bar_metrics: env metrics to draw per variant and reward as bars (:func:`plot_variant_bars`, Fig. 7)
     :param variant_names: old -> new variant name (:func:`find_runs_in`)
+    :param envs: report only the runs of these envs (tables and PNGs); default every env found
     :return: the files written and the runs found
     """
     from edrd_sb3.core.atomic import atomic_write_text
@@ -538,6 +553,8 @@ def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None
     runs = find_runs_in(benches, variant_names)
     if not runs:
         raise FileNotFoundError(f"No finished runs (summary.yml with interrupted: null) under {', '.join(map(repr, benches))}.")
+    if envs:
+        runs = runs_of_envs(runs, envs)
     out_dir = out_dir or benches[0]
     os.makedirs(out_dir, exist_ok=True)
     command = shlex.join(["python", "-m", "edrd_sb3.benchmark", *argv]) if argv else (
