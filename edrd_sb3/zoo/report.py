@@ -465,11 +465,16 @@ def variant_metric_values(runs: Sequence[Run], metric: str) -> Dict[Tuple[str, s
     return values
 
 
+def reward_order(variants: Dict[str, Dict[str, List[float]]]) -> List[str]:
+    """The rewards of ``variants`` in first-seen order: one left-to-right order and colour per reward."""
+    return list(dict.fromkeys(r for by_reward in variants.values() for r in by_reward))
+
+
 def bar_slots(variants: Dict[str, Dict[str, List[float]]]) -> Dict[Tuple[str, str], Tuple[float, float]]:
     """(x, width) of each (variant, reward) bar: the i-th variant's bars side by side around x = i, one
     width for all (0.8 / the most rewards any variant has), so a variant run with one reward only sits on
     its tick instead of in a gap beside it. Rewards keep one left-to-right order in every variant."""
-    rewards = list(dict.fromkeys(r for by_reward in variants.values() for r in by_reward))
+    rewards = reward_order(variants)
     width = 0.8 / max([len(by_reward) for by_reward in variants.values()] + [1])
     slots = {}
     for i, (variant, by_reward) in enumerate(variants.items()):
@@ -495,7 +500,7 @@ def plot_variant_bars(runs: Sequence[Run], out_dir: str, metrics: Sequence[str],
         fig, axes = plt.subplots(1, len(metrics), figsize=(4.5 * len(metrics), 4), squeeze=False)
         for ax, metric in zip(axes[0], metrics):
             variants = per_metric[metric].get((env, algo), {})
-            rewards = list(dict.fromkeys(r for by_reward in variants.values() for r in by_reward))
+            rewards = reward_order(variants)
             slots, labelled = bar_slots(variants), set()
             for (variant, reward), (x, width) in slots.items():
                 j = rewards.index(reward)
