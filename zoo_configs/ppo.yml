@@ -93,8 +93,8 @@ formation-512-0.15: *formation512
 # SMAX maps (smax-<map>: the [smax] extra; SMAX is not SMAC, docs/smax.md). Paper Table 5 (SMAC): 8 env
 # copies, rollout (buffer length) 400 (no recurrence here: the actions are masked by MaskedMlpPolicy); 4 minibatches per rollout
 # (batch_size = 8 * 400 * n_agents / 4), n_demos from paper Table 1. n_timesteps (agent-steps) = 2M env steps per agent;
-# measured with mappo on smax-3m and smax-2s3z (docs/results.md#smax-experts), a placeholder elsewhere. Experts ship for
-# smax-3m and smax-2s3z (edrd_sb3/experts/trained/); on other maps train with --reward team, or give --expert model.zip / --demos.
+# measured with mappo on smax-3m, smax-2s3z and smax-8m (docs/results.md#smax-experts), a placeholder elsewhere.
+# Experts ship for smax-3m, smax-2s3z and smax-8m (edrd_sb3/experts/trained/); on other maps train with --reward team, or give --expert model.zip / --demos.
 smax-3m:
   policy: MaskedMlpPolicy
   n_envs: 8
