@@ -3,6 +3,8 @@ algos:
 - ppo
 envs:
 - smax-3m
+- smax-2s3z
+- smax-8m
 exclude:
 - algo: ppo
   reward: edrd

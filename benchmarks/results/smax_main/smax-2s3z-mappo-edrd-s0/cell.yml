@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-2s3z
+executor: local
+final_mean_team_return: 1.4996250238946232
+n_demos: null
+reward: edrd
+run_folder: /work/bench/smax_main/smax-2s3z-mappo-edrd-s0/mappo/smax-2s3z_1
+seed: 0
+status: done
+updated: '2026-12-20T11:58:38Z'
+variant: default
+variant_args: []
+wall_time_s: 3269.6

@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-2s3z
+executor: local
+final_mean_team_return: 2.0000000377076503
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-2s3z-mappo-team-s0/mappo/smax-2s3z_1
+seed: 0
+status: done
+updated: '2026-12-20T10:51:49Z'
+variant: default
+variant_args: []
+wall_time_s: 2105.8

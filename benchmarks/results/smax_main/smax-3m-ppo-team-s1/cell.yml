@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: smax-3m
+executor: local
+final_mean_team_return: 1.8958334350027144
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-3m-ppo-team-s1/ppo/smax-3m_1
+seed: 1
+status: done
+updated: '2026-12-20T10:35:31Z'
+variant: default
+variant_args: []
+wall_time_s: 1909.4

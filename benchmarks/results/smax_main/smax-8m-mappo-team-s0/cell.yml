@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-8m
+executor: local
+final_mean_team_return: 1.815625000395812
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-8m-mappo-team-s0/mappo/smax-8m_1
+seed: 0
+status: done
+updated: '2026-12-20T11:25:07Z'
+variant: default
+variant_args: []
+wall_time_s: 2958.8
