@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 69.63333333333334
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-32-0.05-recurrent_ppo-team-s1/recurrent_ppo/formation-32-0.05_1
+seed: 1
+status: done
+updated: '2026-12-20T11:59:42Z'
+variant: default
+variant_args: []
+wall_time_s: 1029.2

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 51.959999999999994
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3_park/formation-32-0.05-rmappo-edrd-s0/rmappo/formation-32-0.05_1
+seed: 0
+status: done
+updated: '2026-12-20T12:16:41Z'
+variant: default
+variant_args: []
+wall_time_s: 1003.2

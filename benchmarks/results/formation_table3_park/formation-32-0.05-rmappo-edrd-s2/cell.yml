@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 34.403333333333336
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3_park/formation-32-0.05-rmappo-edrd-s2/rmappo/formation-32-0.05_1
+seed: 2
+status: done
+updated: '2026-12-20T12:25:29Z'
+variant: default
+variant_args: []
+wall_time_s: 766.5

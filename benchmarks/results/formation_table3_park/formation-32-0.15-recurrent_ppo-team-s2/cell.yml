@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: formation-32-0.15
+executor: local
+final_mean_team_return: 53.5
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-32-0.15-recurrent_ppo-team-s2/recurrent_ppo/formation-32-0.15_1
+seed: 2
+status: done
+updated: '2026-12-20T11:41:52Z'
+variant: default
+variant_args: []
+wall_time_s: 956.6
