@@ -63,8 +63,12 @@ class EnvSpec:
         if self.success_metric is not None and self.episode_metrics is None:
             raise ValueError(f"EnvSpec {self.name!r}: success_metric needs episode_metrics that report it.")
 
+    def kwargs(self, overrides: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
+        """The keyword arguments :meth:`make` passes the factory: the defaults updated by ``overrides``."""
+        return {**self.default_kwargs, **(overrides or {})}
+
     def make(self, **overrides: Any) -> ParallelEnv:
-        kwargs = {**self.default_kwargs, **overrides}
+        kwargs = self.kwargs(overrides)
         try:
             return self.factory(**kwargs)
         except TypeError as e:
@@ -236,18 +240,15 @@ def resolved_env_kwargs(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = Non
     except (TypeError, ValueError):  # a builtin or C callable without a signature
         parameters = []
     defaults = {p.name: p.default for p in parameters if p.default is not inspect.Parameter.empty}
-    merged = {**defaults, **(spec.default_kwargs if spec is not None else {}), **(env_kwargs or {})}
-    return {k: _plain(v) for k, v in merged.items() if _is_plain(v)}
+    merged = {**defaults, **(spec.kwargs(env_kwargs) if spec is not None else env_kwargs or {})}
+    return {k: v for k, v in merged.items() if _is_plain(v)}
 
 
 def _is_plain(value: Any) -> bool:
+    """A value YAML writes as itself (``hyperparams.dump_yaml`` turns tuples into lists)."""
     if isinstance(value, (list, tuple)):
         return all(_is_plain(v) for v in value)
     return value is None or isinstance(value, (bool, int, float, str))
-
-
-def _plain(value: Any) -> Any:
-    return [_plain(v) for v in value] if isinstance(value, (list, tuple)) else value
 
 
 def make_parallel_env(env: EnvLike, env_kwargs: Optional[Dict[str, Any]] = None) -> ParallelEnv:
