@@ -7,7 +7,9 @@ collision, time limit; SMAX: won, lost, time limit) it prints the team's true re
 n it is what a uniform split would pay each agent) and the share-returns of the agents ranked by
 how expert-like the discriminator finds them over the episode (mean D), plus the share of the collision penalty each rank carried. A rank
 whose share-return is negative while the team's is positive is paid to end the episode early, and a
-collision is the only early end an agent can choose.
+collision is the only early end an agent can choose. On a team of several agent types (SMAX 2s3z: stalkers and
+zealots) a second table gives the mean share-return and mean D of one agent of each type, so a type whose
+discriminator takes the shares shows.
 
     python benchmarks/share_returns.py bench/formation_collisions/formation-32-0.15-rmappo-edrd-s0 -n 100
 """
@@ -18,6 +20,7 @@ from typing import Any, Dict, List, Tuple
 
 import numpy as np
 
+from edrd_sb3.core.layout import default_agent_type
 from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.data.recorder import run_episode
 from edrd_sb3.envs.registry import env_agent_types, evaluation_env_kwargs, get_env_spec, make_parallel_env
@@ -75,6 +78,28 @@ def open_edrd_run(path: str) -> Tuple[str, str, RunPaths, Any, EDRDRewardModel]:
     return root, env_name, paths, env, reward_model
 
 
+def agent_type_names(env_name: str, agents: List[str], saved: Any) -> Tuple[str, ...]:
+    """Each agent's type as the discriminators split them: the run's ``--agent-types``, the spec's, else the name's prefix."""
+    return env_agent_types(env_name, agents, saved) or tuple(default_agent_type(a) for a in agents)
+
+
+def print_type_table(rows: Dict[str, List[Dict[str, Any]]], types: Tuple[str, ...]) -> None:
+    """Per outcome, the mean share-return and mean D (while alive) of one agent of each type."""
+    names = list(dict.fromkeys(types))
+    members = {t: [i for i, a in enumerate(types) if a == t] for t in names}
+    header = " | ".join(f"one {t} ({len(members[t])}): share-return / D" for t in names)
+    print(f"\n| outcome | episodes | {header} |")
+    print("|---|---|" + "---|" * len(names))
+    for name in ("goal", "won", "collision", "lost", "time limit"):
+        group = rows.get(name, [])
+        if not group:
+            continue
+        share = np.stack([r["agent_share"] for r in group])
+        d = np.stack([r["agent_d"] for r in group])
+        cells = " | ".join(f"{share[:, members[t]].mean():.2f} / {d[:, members[t]].mean():.3f}" for t in names)
+        print(f"| {name} | {len(group)} | {cells} |")
+
+
 def main() -> None:
     args = edrd_run_arguments(__doc__, default_episodes=100)
     root, env_name, paths, env, reward_model = open_edrd_run(args.run)
@@ -97,7 +122,8 @@ def main() -> None:
         penalty = team_r < -1.5  # only a collision step (-10 + progress in [-1, 1]) is below -1
         penalty_share = shares[penalty][:, order].mean(axis=0) if penalty.any() else np.full(n, np.nan)
         rows[outcome(spec.episode_metrics(env))].append(
-            {"team": team_r.sum(), "share": share_returns, "penalty_share": penalty_share, "length": len(team_r)}
+            {"team": team_r.sum(), "share": share_returns, "penalty_share": penalty_share, "length": len(team_r),
+             "agent_share": (shares * team_r[:, None]).sum(axis=0), "agent_d": mean_d}
         )
 
     print(f"{root}: final model, {args.episodes} episodes from seed {args.seed}, env kwargs {env.unwrapped.__class__.__name__}"
@@ -115,6 +141,9 @@ def main() -> None:
         pen = " / ".join(f"{m:.2f}" for m in np.nanmean(penalty, axis=0)) if np.isfinite(penalty).any() else "–"
         team = np.mean([r["team"] for r in group])
         print(f"| {name} | {len(group)} | {np.mean([r['length'] for r in group]):.1f} | {team:.2f} | {team / n:.2f} | {cells} | {pen} |")
+    types = agent_type_names(env_name, list(env.possible_agents), paths.read_args().get("agent_types"))
+    if len(set(types)) > 1:
+        print_type_table(rows, types)
     print("\nRank 0 = the agent with the highest mean D of its episode while alive (most expert-like). Share-returns sum to"
           " the team return; an agent that died gets share 0 from then on, as in training.")
 

@@ -99,6 +99,21 @@ def test_share_returns_names_how_formation_and_smax_episodes_end(monkeypatch):
     assert outcome({"win_rate": 0.0, "ally_units_alive": 1}) == "time limit"
 
 
+def test_share_returns_splits_a_mixed_team_by_agent_type(monkeypatch, capsys):
+    monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
+    from share_returns import agent_type_names, print_type_table
+
+    assert agent_type_names("communication", ["speaker_0", "listener_0"], None) == ("speaker", "listener")
+    assert agent_type_names("communication", ["speaker_0", "listener_0"], ["a", "b"]) == ("a", "b")
+    rows = {"won": [  # 2 episodes of a team of two stalkers and one zealot
+        {"agent_share": np.array([1.0, 3.0, 0.5]), "agent_d": np.array([0.9, 0.7, 0.2])},
+        {"agent_share": np.array([2.0, 2.0, 1.5]), "agent_d": np.array([0.8, 0.6, 0.4])},
+    ]}
+    print_type_table(rows, ("stalker", "stalker", "zealot"))
+    line = [l for l in capsys.readouterr().out.splitlines() if l.startswith("| won")][0]
+    assert line == "| won | 2 | 2.00 / 0.750 | 1.00 / 0.300 |"
+
+
 def test_d_by_action_averages_each_action_where_it_is_legal(monkeypatch):
     monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
     from d_by_action import mean_d_per_action

@@ -46,7 +46,7 @@ def test_smoke_run_writes_every_file(tmp_path, tiny_demos):
     paths = RunPaths(summary["run_folder"], "spread")
     assert summary["run_folder"] == os.path.join(str(tmp_path), "ppo", "spread_1")
     for name in ("final_model", "best_model", "best_vecnormalize", "discriminator", "vecnormalize", "demonstrations",
-                 "config", "args", "command", "monitor", "evaluations"):
+                 "config", "args", "command", "monitor", "evaluations", "progress"):
         assert os.path.isfile(getattr(paths, name)), name
     assert [saved_timesteps(p) for p in paths.checkpoints()] == [2 * ROLLOUT, 4 * ROLLOUT]
     assert os.path.isfile(paths.checkpoint_discriminator(2 * ROLLOUT))
@@ -58,6 +58,14 @@ def test_smoke_run_writes_every_file(tmp_path, tiny_demos):
     assert "edrd_sb3.train" in open(paths.command).read()
     assert np.load(paths.evaluations)["timesteps"].tolist() == [0, 2 * ROLLOUT, 4 * ROLLOUT]  # step 0: before training
     assert not [f for f in os.listdir(paths.root) if f.startswith(".tmp-")]  # atomic writes left nothing behind
+    # SB3's logger rows stay with the run at --verbose 0: one per rollout, the discriminator's metrics in them
+    # (and the periodic evaluations' rows, which TeamEvalCallback dumps)
+    d_expert = curves.load_progress_curve(paths, 1, "ppo", "edrd/d_expert")
+    assert d_expert.timesteps.tolist() == [ROLLOUT, 2 * ROLLOUT, 3 * ROLLOUT, 4 * ROLLOUT]
+    assert np.all((d_expert.team_return > 0) & (d_expert.team_return < 1))
+    progress = curves.read_progress(paths.progress)
+    assert np.isfinite(progress["train/entropy_loss"]).sum() == 3  # every update; the last one after the last row
+    assert progress["eval/mean_team_return"][0] == pytest.approx(np.load(paths.evaluations)["results"][0].mean())
     # evaluate's default episodes are the final evaluation's (never the demonstrations' episodes 0, 1, ...)
     from edrd_sb3 import evaluate
 
@@ -125,6 +133,16 @@ def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(t
     runs = {i: find_run(str(tmp_path), "ppo", "spread", i) for i in (1, 2)}
     assert curves.superseded_runs(runs) == {1: 2}
     assert curves.superseded_runs({1: runs[1]}) == {}  # alone, the first run is still plotted
+    # so is its training statistics' history: the first sitting's rows, then the continued run's
+    d_agent = curves.load_progress_curve(runs[2], 2, "ppo", "edrd/d_agent")
+    assert d_agent.timesteps.tolist() == [ROLLOUT, 2 * ROLLOUT, 3 * ROLLOUT, 4 * ROLLOUT]
+    assert d_agent.team_return[:2].tolist() == curves.load_progress_curve(runs[1], 1, "ppo", "edrd/d_agent").team_return.tolist()
+    from edrd_sb3 import plot
+
+    png = plot.main(["-f", str(tmp_path), "--algo", "ppo", "--env", "spread", "--key", "edrd/d_agent", "-o", str(tmp_path / "d.png")])
+    assert os.path.getsize(png) > 0
+    with pytest.raises(KeyError, match="edrd/d_expert"):  # a wrong key: the message lists the keys there are
+        plot.main(["-f", str(tmp_path), "--algo", "ppo", "--env", "spread", "--key", "edrd/d_agnet", "-o", str(tmp_path / "x.png")])
 
 
 def test_sigterm_saves_and_exits_with_the_shells_code(tmp_path, tiny_demos):

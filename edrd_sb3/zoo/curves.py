@@ -1,5 +1,6 @@
 """Learning curves of run folders: loading (``evaluations.npz``, else ``monitor.csv``; train's final
-evaluation from ``summary.yml``), grouping runs into seeds of one curve, and drawing them (matplotlib).
+evaluation from ``summary.yml``; any logged training statistic from ``progress.csv``), grouping runs into
+seeds of one curve, and drawing them (matplotlib).
 """
 
 import csv
@@ -17,15 +18,18 @@ GROUP_BY = ("reward", "algo", "none")
 MONITOR_SUFFIX = ", training monitor"
 
 
+PROGRESS_TIMESTEPS = "time/total_timesteps"
+
+
 @dataclass
 class Curve:
-    """One run's curve: x in model timesteps, y the team return."""
+    """One run's curve: x in model timesteps, y the team return (or, from ``progress.csv``, a logged statistic)."""
 
     run_id: int
     algo: str
     timesteps: np.ndarray
     team_return: np.ndarray
-    source: str  # "evaluations" or "monitor"
+    source: str  # "evaluations", "monitor" or "progress"
     reward: Optional[str]
     final: Optional[Tuple[float, float, float]] = None  # train's final evaluation: (timesteps, mean, std)
 
@@ -114,6 +118,52 @@ def load_curve(paths: RunPaths, run_id: int, algo: str, env: str, window: int = 
     )
 
 
+def read_progress(path: str) -> Dict[str, np.ndarray]:
+    """Every column of an SB3 ``progress.csv`` as floats (NaN where a row left it empty)."""
+    with open(path, encoding="utf-8", newline="") as file:
+        rows = list(csv.DictReader(file))
+    keys = list(rows[0]) if rows else []
+    return {k: np.array([float(r[k]) if r.get(k) not in (None, "") else np.nan for r in rows]) for k in keys}
+
+
+def load_progress(paths: RunPaths) -> Dict[str, np.ndarray]:
+    """
+    A run's ``progress.csv`` columns, preceded by those of the runs it continues (``-i``, ``continues_run`` in
+    ``args.yml``) up to where it took over, so a continued run holds its whole history as its
+    ``evaluations.npz`` does. A run trained before runs kept ``progress.csv`` raises ``FileNotFoundError``.
+    """
+    if not os.path.isfile(paths.progress):
+        raise FileNotFoundError(
+            f"{paths.root} has no progress.csv (runs write it since 2026-12-21); train it again to plot its statistics."
+        )
+    columns = read_progress(paths.progress)
+    parent = paths.read_args().get("continues_run")
+    if parent is None or not os.path.isfile(RunPaths(str(parent), "").progress) or PROGRESS_TIMESTEPS not in columns:
+        return columns
+    earlier = load_progress(RunPaths(str(parent), ""))
+    start = columns[PROGRESS_TIMESTEPS][0] if len(columns[PROGRESS_TIMESTEPS]) else np.inf
+    keep = earlier.get(PROGRESS_TIMESTEPS, np.zeros(0)) < start
+    n_keep = int(keep.sum())
+    return {
+        k: np.concatenate([earlier[k][keep] if k in earlier else np.full(n_keep, np.nan), v])
+        for k, v in columns.items()
+    }
+
+
+def load_progress_curve(paths: RunPaths, run_id: int, algo: str, key: str) -> Curve:
+    """One logged statistic of a run (``key``, a ``progress.csv`` column such as ``edrd/d_agent``) against
+    model timesteps, rows where it was not logged left out; ``KeyError`` naming the columns there are."""
+    columns = load_progress(paths)
+    if key not in columns:
+        raise KeyError(
+            f"{paths.progress} has no column {key!r}; it has: {', '.join(sorted(k for k in columns if k != PROGRESS_TIMESTEPS))}."
+        )
+    logged = np.isfinite(columns[key])
+    return Curve(
+        run_id, algo, columns[PROGRESS_TIMESTEPS][logged], columns[key][logged], "progress", run_reward_mode(paths)
+    )
+
+
 def superseded_runs(runs: Dict[int, RunPaths]) -> Dict[int, int]:
     """``{run id: id of the run that continued it}`` among ``runs`` (``continues_run`` in ``args.yml``):
     a continued run's ``evaluations.npz`` starts with its predecessor's, so plotting both counts it twice."""
@@ -172,7 +222,11 @@ def aggregate_final(curves: Sequence[Curve]) -> Optional[Tuple[float, float, flo
 
 
 def plot_curves(
-    groups: Dict[str, List[Curve]], output: str, title: str, xlabel: str = "timesteps (agent slot steps)"
+    groups: Dict[str, List[Curve]],
+    output: str,
+    title: str,
+    xlabel: str = "timesteps (agent slot steps)",
+    ylabel: str = "true team return (band: ± std over seeds)",
 ) -> str:
     """Draw one line (mean) and band (+- std over seeds) per group, save a PNG atomically."""
     try:
@@ -198,7 +252,7 @@ def plot_curves(
             )
     ax.set_title(title)
     ax.set_xlabel(xlabel)
-    ax.set_ylabel("true team return (band: ± std over seeds)")
+    ax.set_ylabel(ylabel)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize="small")
     fig.tight_layout()

@@ -21,6 +21,8 @@ from typing import Any, Callable, Dict, Optional, Sequence
 import numpy as np
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import CallbackList
+from stable_baselines3.common.logger import CSVOutputFormat, Logger
+from stable_baselines3.common.utils import configure_logger
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 from edrd_sb3.core.atomic import atomic_write_text
@@ -75,6 +77,17 @@ def git_commit() -> Optional[str]:
     except (OSError, subprocess.SubprocessError):
         return None
     return (out.stdout.strip() or None) if out.returncode == 0 else None
+
+
+def training_logger(
+    paths: RunPaths, verbose: int, tensorboard_log: Optional[str], tb_log_name: str, fresh: bool
+) -> Logger:
+    """SB3's own logger for these settings (stdout when verbose, TensorBoard when asked), also writing every
+    logged row to the run folder's ``progress.csv``, so the discriminator's and PPO's training statistics of a
+    run stay with it whatever the verbosity (``plot --key`` draws them)."""
+    logger = configure_logger(verbose, tensorboard_log, tb_log_name, reset_num_timesteps=fresh)
+    logger.output_formats.append(CSVOutputFormat(paths.progress))
+    return logger
 
 
 def sb3_expert(
@@ -402,6 +415,8 @@ class ExperimentManager:
             ]
         )
         remaining = self.n_timesteps - done_before
+        tb_log_name = f"{env_folder_name(args.env)}_{os.path.basename(paths.root).rpartition('_')[2]}"
+        model.set_logger(training_logger(paths, args.verbose, args.tensorboard_log, tb_log_name, self.resume is None))
         self.interrupted: Optional[str] = None
         start = time.time()
         with stop:
@@ -412,7 +427,7 @@ class ExperimentManager:
                         callback=callbacks,
                         reset_num_timesteps=self.resume is None,
                         progress_bar=args.progress,
-                        tb_log_name=f"{env_folder_name(args.env)}_{os.path.basename(paths.root).rpartition('_')[2]}",
+                        tb_log_name=tb_log_name,
                     )
                 else:
                     print(f"The model already has {done_before} >= n_timesteps={self.n_timesteps} timesteps; nothing to train.")
@@ -432,6 +447,7 @@ class ExperimentManager:
             self.model_path = paths.interrupted_model if self.interrupted else paths.final_model
             snapshot = run_snapshot(paths, self.model_path, self.vec_normalize is not None)
             save_snapshot(snapshot, model, self.reward_model, self.vec_normalize)
+        model.logger.close()
         self.venv.close()
         self.done_before = done_before
 

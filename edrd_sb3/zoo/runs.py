@@ -123,6 +123,11 @@ class RunPaths:
         return os.path.join(self.root, EVALUATIONS_FILE)
 
     @property
+    def progress(self) -> str:
+        """SB3's logger as CSV, one row per logged rollout: ``train/*`` losses, ``edrd/*`` discriminator metrics."""
+        return os.path.join(self.root, "progress.csv")
+
+    @property
     def summary(self) -> str:
         """Written by ``ExperimentManager.finish``: its presence with ``interrupted: null`` marks a finished run."""
         return os.path.join(self.root, "summary.yml")
