@@ -10,6 +10,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3 import EDRDCallback, EDRDRewardWrapper, make_vec_env
 from edrd_sb3.data.demonstrations import DemonstrationError
+from edrd_sb3.core.decomposition import share_entropy
 
 from conftest import make_demos
 
@@ -178,7 +179,21 @@ def test_learn_runs_with_every_algorithm_and_logs(team_env_factory, algo, tmp_pa
     for key in ("loss", "expert_accuracy", "agent_accuracy", "d_expert", "d_agent", "share_entropy"):
         assert key in callback.last_metrics
     header = open(tmp_path / "progress.csv").readline()
-    assert "edrd/loss" in header and "edrd/share_entropy" in header
+    assert "edrd/loss" in header and "edrd/share_entropy" in header and "edrd/share/0" in header
+
+
+def test_share_statistics_say_who_is_paid_and_the_least_paid_living_agent(team_env_factory):
+    reward_model = edrd_env(team_env_factory).reward_model
+    reward_model.pop_share_statistics()  # whatever the env's first steps recorded
+    reward_model.record_shares(np.array([[0.5, 0.3, 0.2], [0.2, 0.2, 0.6]]))
+    reward_model.record_shares(np.array([[0.5, 0.5, 0.0]]))  # agent 2 out of the episode: not the least paid
+    stats = reward_model.pop_share_statistics()
+    assert [stats[f"share/{i}"] for i in range(3)] == pytest.approx([0.4, 1.0 / 3, 0.8 / 3])
+    assert stats["share_min"] == pytest.approx((0.2 + 0.2 + 0.5) / 3)
+    assert stats["share_entropy"] == pytest.approx(
+        (share_entropy(np.array([[0.5, 0.3, 0.2]]))[0] + share_entropy(np.array([[0.2, 0.2, 0.6]]))[0] + np.log(2)) / 3
+    )
+    assert reward_model.pop_share_statistics() == {}  # reset: the next rollout starts afresh
 
 
 def test_works_below_vecnormalize(team_env_factory):

@@ -55,6 +55,8 @@ class EDRDRewardModel:
         self.rng = np.random.default_rng(seed)
         self._entropy_sum = 0.0
         self._entropy_count = 0
+        self._share_sum: Any = 0.0  # per agent index, once shares were recorded
+        self._min_share_sum = 0.0
 
     @classmethod
     def from_demonstrations(
@@ -130,17 +132,24 @@ class EDRDRewardModel:
             self.pairs.add(obs, actions, type_ids)
 
     def record_shares(self, shares: np.ndarray) -> None:
-        """Accumulate the entropy of the teams' shares ``(n_teams, n_agents)`` for logging."""
+        """Accumulate, for logging, the teams' shares ``(n_teams, n_agents)`` (0 for agents out of the episode):
+        their entropy, each agent's share and the smallest share of a living agent."""
+        shares = np.asarray(shares, dtype=np.float64)
         self._entropy_sum += float(share_entropy(shares).sum())
         self._entropy_count += len(shares)
+        self._share_sum = self._share_sum + shares.sum(axis=0)
+        self._min_share_sum += float(np.where(shares > 0, shares, np.inf).min(axis=1).sum())
 
-    def pop_share_entropy(self) -> Optional[float]:
-        """Mean entropy of the teams' shares since the last call (``None`` if nothing was split)."""
+    def pop_share_statistics(self) -> Dict[str, float]:
+        """Means over the team-steps since the last call (empty if nothing was split): ``share_entropy``,
+        ``share_min`` (the least paid living agent's share) and ``share/<agent index>``; resets them."""
         if self._entropy_count == 0:
-            return None
-        mean = self._entropy_sum / self._entropy_count
-        self._entropy_sum, self._entropy_count = 0.0, 0
-        return mean
+            return {}
+        count = self._entropy_count
+        stats = {"share_entropy": self._entropy_sum / count, "share_min": self._min_share_sum / count}
+        stats.update({f"share/{i}": float(v) / count for i, v in enumerate(np.atleast_1d(self._share_sum))})
+        self._entropy_sum, self._entropy_count, self._share_sum, self._min_share_sum = 0.0, 0, 0.0, 0.0
+        return stats
 
     # -- trained by the callback -------------------------------------------------------------------
     def train(self, n_updates: int, batch_size: int) -> Dict[str, float]:

@@ -66,9 +66,7 @@ class EDRDCallback(BaseCallback):
         if self.reward_model is None or self.n_rollouts % self.train_every:
             return
         metrics = self.reward_model.train(self.n_updates, self.batch_size)
-        entropy = self.reward_model.pop_share_entropy()
-        if entropy is not None:
-            metrics["share_entropy"] = entropy
+        metrics.update(self.reward_model.pop_share_statistics())
         for key, value in metrics.items():
             self.logger.record(f"edrd/{key}", value)
         self.last_metrics = metrics
