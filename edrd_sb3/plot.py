@@ -9,19 +9,20 @@ band mean +- std. A run without ``evaluations.npz`` falls back to its training `
 (``summary.yml``'s ``final_mean_team_return`` +- ``final_std_team_return``, on more held-out
 episodes than the periodic ones) is drawn as its own marker with its error bar.
 
-``--key edrd/d_agent`` draws a training statistic instead, from each run's ``progress.csv`` (SB3's logger,
-one row per rollout, written whatever the verbosity): the discriminator's ``edrd/d_expert``, ``edrd/d_agent``,
-``edrd/share_entropy``, PPO's ``train/entropy_loss``, ``train/approx_kl``, ``train/value_loss``, ... A wrong key
-gets the list of the keys the run has.
+``--key edrd/d_agent edrd/share/0 ...`` draws training statistics instead, one panel each, from each run's
+``progress.csv`` (SB3's logger, one row per rollout, written whatever the verbosity): the discriminator's
+``edrd/d_expert``, ``edrd/d_agent``, ``edrd/share_entropy``, ``edrd/share_min``, ``edrd/share/<agent index>``,
+PPO's ``train/entropy_loss``, ``train/approx_kl``, ``train/value_loss``, the periodic evaluations' ``eval/<metric>``,
+... A wrong key gets the list of the keys the run has.
 """
 
 import argparse
-from typing import Dict, List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence, Tuple
 
 
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.envs.registry import import_env_modules
-from edrd_sb3.zoo.curves import GROUP_BY, Curve, group_label, load_curve, load_progress_curve, plot_curves, superseded_runs
+from edrd_sb3.zoo.curves import GROUP_BY, Curve, group_label, load_curve, load_progress_curve, plot_panels, superseded_runs
 from edrd_sb3.zoo.errors import run_cli
 from edrd_sb3.zoo.runs import find_run, run_ids
 
@@ -43,21 +44,18 @@ def make_parser() -> argparse.ArgumentParser:
     parser.add_argument("--group-by", choices=GROUP_BY, default="reward",
                         help="runs with the same reward mode (args.yml 'reward') / algo are seeds of one curve")
     parser.add_argument("--labels", nargs="*", default=None, help="legend labels, one per curve in order")
-    parser.add_argument("--key", default=None, metavar="COLUMN",
-                        help="plot this progress.csv column (e.g. edrd/d_agent, train/entropy_loss) instead of the team return")
+    parser.add_argument("--key", nargs="+", default=None, metavar="COLUMN",
+                        help="plot these progress.csv columns (e.g. edrd/d_agent train/entropy_loss), one panel each, "
+                             "instead of the team return")
     parser.add_argument("--window", type=int, default=100, help="rolling mean window (team episodes) for monitor.csv")
     parser.add_argument("--title", default=None, help="figure title")
     parser.add_argument("-o", "--output", default="curves.png", help="output PNG")
     return parser
 
 
-def main(argv: Optional[Sequence[str]] = None) -> str:
-    args = make_parser().parse_args(argv)
-    import_env_modules(args.imports)
-    try:
-        algos = list(dict.fromkeys(hp.canonical_algo(algo) for algo in args.algo))
-    except hp.HyperparameterError as err:
-        raise ValueError(str(err)) from None
+def load_curves(args: argparse.Namespace, algos: List[str], key: Optional[str]) -> List[Curve]:
+    """The curve of every run of ``algos`` on ``args.env``: the team return (``key`` None) or a ``progress.csv``
+    column; runs without one are skipped with a line saying why, a key no run has raises its ``KeyError``."""
     curves: List[Curve] = []
     missing_key: Optional[KeyError] = None
     for algo in algos:
@@ -71,10 +69,10 @@ def main(argv: Optional[Sequence[str]] = None) -> str:
                 print(f"{algo} run {run_id} was continued by run {continued[run_id]} (-i), whose curve includes it.")
                 continue
             try:
-                if args.key is None:
+                if key is None:
                     curves.append(load_curve(paths, run_id, algo, args.env, window=args.window))
                 else:
-                    curves.append(load_progress_curve(paths, run_id, algo, args.key))
+                    curves.append(load_progress_curve(paths, run_id, algo, key))
             except (ValueError, FileNotFoundError, KeyError) as err:  # e.g. a run stopped before its first episode
                 print(f"Skipping {paths.root}: {err.args[0] if isinstance(err, KeyError) else err}")
                 missing_key = missing_key or (err if isinstance(err, KeyError) else None)
@@ -82,20 +80,38 @@ def main(argv: Optional[Sequence[str]] = None) -> str:
         raise missing_key  # no run has it: the message lists the keys there are
     if not curves:
         raise FileNotFoundError(f"No run of {', '.join(algos)} on {args.env} under {args.log_folder!r} has a curve to plot yet.")
-    groups: Dict[str, List[Curve]] = {}
-    for curve in curves:
-        groups.setdefault(group_label(curve, args.group_by, len(algos) > 1), []).append(curve)
+    return curves
+
+
+def main(argv: Optional[Sequence[str]] = None) -> str:
+    args = make_parser().parse_args(argv)
+    import_env_modules(args.imports)
+    try:
+        algos = list(dict.fromkeys(hp.canonical_algo(algo) for algo in args.algo))
+    except hp.HyperparameterError as err:
+        raise ValueError(str(err)) from None
+    keys: List[Optional[str]] = list(args.key) if args.key else [None]
+    panels: List[Tuple[str, Dict[str, List[Curve]]]] = []
+    n_runs = 0
+    for key in keys:
+        curves = load_curves(args, algos, key)
+        n_runs = max(n_runs, len(curves))
+        groups: Dict[str, List[Curve]] = {}
+        for curve in curves:
+            groups.setdefault(group_label(curve, args.group_by, len(algos) > 1), []).append(curve)
+        ylabel = "true team return" if key is None else key
+        panels.append((f"{ylabel} (band: ± std over seeds)", groups))
     if args.labels:
-        if len(args.labels) != len(groups):
-            raise ValueError(f"--labels got {len(args.labels)} labels for {len(groups)} curves: {list(groups)}.")
-        groups = dict(zip(args.labels, groups.values()))
-    what = "true team return" if args.key is None else args.key
+        names = list(dict.fromkeys(label for _, groups in panels for label in groups))
+        if len(args.labels) != len(names):
+            raise ValueError(f"--labels got {len(args.labels)} labels for {len(names)} curves: {names}.")
+        rename = dict(zip(names, args.labels))
+        panels = [(ylabel, {rename[k]: v for k, v in groups.items()}) for ylabel, groups in panels]
+    what = "true team return" if args.key is None else ", ".join(args.key)
     title = args.title or f"{args.env}: {what} ({', '.join(algos)})"
-    if args.key is None:
-        plot_curves(groups, args.output, title)
-    else:
-        plot_curves(groups, args.output, title, ylabel=f"{args.key} (band: ± std over seeds)")
-    print(f"Saved {len(groups)} curve(s) from {len(curves)} run(s) to {args.output}")
+    plot_panels(panels, args.output, title)
+    n_curves = len({label for _, groups in panels for label in groups})
+    print(f"Saved {n_curves} curve(s) from {n_runs} run(s) in {len(panels)} panel(s) to {args.output}")
     return args.output
 
 

@@ -139,8 +139,13 @@ def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(t
     assert d_agent.team_return[:2].tolist() == curves.load_progress_curve(runs[1], 1, "ppo", "edrd/d_agent").team_return.tolist()
     from edrd_sb3 import plot
 
-    png = plot.main(["-f", str(tmp_path), "--algo", "ppo", "--env", "spread", "--key", "edrd/d_agent", "-o", str(tmp_path / "d.png")])
-    assert os.path.getsize(png) > 0
+    png = plot.main(["-f", str(tmp_path), "--algo", "ppo", "--env", "spread", "--key", "edrd/d_agent", "edrd/share/0",
+                     "-o", str(tmp_path / "d.png")])
+    from PIL import Image
+
+    one = plot.main(["-f", str(tmp_path), "--algo", "ppo", "--env", "spread", "-o", str(tmp_path / "r.png")])
+    with Image.open(png) as two_panels, Image.open(one) as one_panel:  # stacked: taller than the team return's
+        assert two_panels.size[1] > one_panel.size[1] and two_panels.size[0] == one_panel.size[0]
     with pytest.raises(KeyError, match="edrd/d_expert"):  # a wrong key: the message lists the keys there are
         plot.main(["-f", str(tmp_path), "--algo", "ppo", "--env", "spread", "--key", "edrd/d_agnet", "-o", str(tmp_path / "x.png")])
 

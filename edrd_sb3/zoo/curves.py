@@ -221,22 +221,8 @@ def aggregate_final(curves: Sequence[Curve]) -> Optional[Tuple[float, float, flo
     return float(steps.mean()), float(means.mean()), float(means.std())
 
 
-def plot_curves(
-    groups: Dict[str, List[Curve]],
-    output: str,
-    title: str,
-    xlabel: str = "timesteps (agent slot steps)",
-    ylabel: str = "true team return (band: ± std over seeds)",
-) -> str:
-    """Draw one line (mean) and band (+- std over seeds) per group, save a PNG atomically."""
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as err:
-        raise ImportError("Plotting needs matplotlib: pip install 'edrd_sb3[plots]' (or pip install matplotlib).") from err
-    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+def draw_curves(ax, groups: Dict[str, List[Curve]], ylabel: str) -> None:
+    """One line (mean) and band (+- std over seeds) per group on ``ax``, train's final evaluation as a marker."""
     for label, curves in groups.items():
         x, mean, std = aggregate(curves)
         seeds = f"{len(curves)} seed{'s' if len(curves) > 1 else ''}"
@@ -250,13 +236,32 @@ def plot_curves(
                 [final[0]], [final[1]], yerr=[final[2]], color=line.get_color(), marker="D", markersize=6, capsize=4,
                 linestyle="none", label=f"{label}: final evaluation ({final[1]:.1f} ± {final[2]:.1f}, {spread})",
             )
-    ax.set_title(title)
-    ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize="small")
+
+
+def plot_panels(
+    panels: Sequence[Tuple[str, Dict[str, List[Curve]]]], output: str, title: str,
+    xlabel: str = "timesteps (agent slot steps)",
+) -> str:
+    """One panel per ``(ylabel, groups)``, stacked over a shared x axis; save a PNG atomically."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as err:
+        raise ImportError("Plotting needs matplotlib: pip install 'edrd_sb3[plots]' (or pip install matplotlib).") from err
+    height = 4.5 if len(panels) == 1 else 2.4 * len(panels) + 0.6
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7.5, height), sharex=True, squeeze=False)
+    for ax, (ylabel, groups) in zip(axes[:, 0], panels):
+        draw_curves(ax, groups, ylabel)
+    axes[0, 0].set_title(title)
+    axes[-1, 0].set_xlabel(xlabel)
     fig.tight_layout()
     with atomic_path(output, suffix=".png") as tmp:
         fig.savefig(tmp, dpi=120)
     plt.close(fig)
     return output
+
