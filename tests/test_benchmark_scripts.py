@@ -114,6 +114,22 @@ def test_share_returns_splits_a_mixed_team_by_agent_type(monkeypatch, capsys):
     assert line == "| won | 2 | 2.00 / 0.750 | 1.00 / 0.300 |"
 
 
+def test_progress_table_means_each_window_over_the_rows_that_logged_the_key(monkeypatch):
+    monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
+    from progress_table import window_means
+
+    nan = np.nan
+    columns = {  # rollout rows log edrd/*, evaluation rows eval/*
+        "time/total_timesteps": np.array([100.0, 200.0, 200.0, 300.0, 400.0, 400.0]),
+        "edrd/d_agent": np.array([0.1, 0.3, nan, 0.5, 0.7, nan]),
+        "eval/success": np.array([nan, nan, 0.4, nan, nan, 0.8]),
+    }
+    rows = window_means(columns, ["edrd/d_agent", "eval/success"], every=250)
+    assert [r["until"] for r in rows] == [250, 500]
+    assert [r["edrd/d_agent"] for r in rows] == pytest.approx([0.2, 0.6])
+    assert [r["eval/success"] for r in rows] == pytest.approx([0.4, 0.8])
+
+
 def test_d_by_action_averages_each_action_where_it_is_legal(monkeypatch):
     monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
     from d_by_action import mean_d_per_action
