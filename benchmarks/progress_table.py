@@ -11,14 +11,14 @@ agent's share and each agent's mean share.
 """
 
 import argparse
+import glob
+import os
 from typing import Dict, List, Sequence
 
 import numpy as np
 
 from edrd_sb3.zoo.curves import PROGRESS_TIMESTEPS, load_progress
 from edrd_sb3.zoo.runs import RunPaths
-
-from share_returns import find_run_folder  # benchmarks/
 
 DEFAULT_COLUMNS = ("eval/success", "eval/win_rate", "edrd/d_expert", "edrd/d_agent", "edrd/share_entropy", "edrd/share_min")
 
@@ -40,13 +40,22 @@ def window_means(columns: Dict[str, np.ndarray], keys: Sequence[str], every: flo
     return rows
 
 
+def progress_run_folder(path: str) -> str:
+    """The one run folder at or below ``path`` with a ``progress.csv`` (finished or still training)."""
+    found = sorted(os.path.dirname(f) for f in glob.glob(os.path.join(path, "**", "progress.csv"), recursive=True))
+    if len(found) != 1:
+        raise SystemExit(f"Expected one run folder with a progress.csv under {path}, found {len(found)}: {found[:5]}; "
+                         "point this at one run folder or benchmark cell (runs write progress.csv since 2026-12-21).")
+    return found[0]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("run", help="a run folder (or a benchmark cell holding one)")
+    parser.add_argument("run", help="a run folder (or a benchmark cell holding one), finished or still training")
     parser.add_argument("--every", type=float, default=250_000, help="window width in timesteps")
     parser.add_argument("--keys", nargs="*", default=None, help="progress.csv columns (default: see above)")
     args = parser.parse_args()
-    root = find_run_folder(args.run)
+    root = progress_run_folder(args.run)
     columns = load_progress(RunPaths(root, ""))
     if args.keys:
         missing = [k for k in args.keys if k not in columns]
