@@ -99,8 +99,8 @@ def main(argv: Optional[Sequence[str]] = None) -> str:
         groups: Dict[str, List[Curve]] = {}
         for curve in curves:
             groups.setdefault(group_label(curve, args.group_by, len(algos) > 1), []).append(curve)
-        ylabel = "true team return" if key is None else key
-        panels.append((f"{ylabel} (band: ± std over seeds)", groups))
+        # a training statistic's panel is labelled by its key alone, so stacked labels stay short
+        panels.append(("true team return (band: ± std over seeds)" if key is None else key, groups))
     if args.labels:
         names = list(dict.fromkeys(label for _, groups in panels for label in groups))
         if len(args.labels) != len(names):

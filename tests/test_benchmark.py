@@ -267,6 +267,7 @@ def test_archive_keeps_the_table_and_merges_with_new_seeds(tmp_path, capsys):
         fake_run(bench, bm.Cell("spread", "ppo", "edrd", bm.Variant(), seed), -20.0 - seed, -40.0)
     open(os.path.join(bench, bm.GRID_FILE), "w").write("envs: [spread]\nseeds: [0, 1]\n")
     open(os.path.join(bench, "spread-ppo-edrd-s0", "ppo", "spread_1", "spread.zip"), "wb").write(b"model")
+    open(os.path.join(bench, "spread-ppo-edrd-s0", "ppo", "spread_1", "progress.csv"), "w").write("time/total_timesteps\n1\n")
     archive = str(tmp_path / "archive")
     benchmark.main(["archive", bench, archive])
     assert "Archived 2 finished runs" in capsys.readouterr().out
@@ -274,6 +275,8 @@ def test_archive_keeps_the_table_and_merges_with_new_seeds(tmp_path, capsys):
     assert os.path.join("spread-ppo-edrd-s0", "ppo", "spread_1", "summary.yml") in archived_files
     assert os.path.join("spread-ppo-edrd-s0", "cell.yml") in archived_files and "grid.yml" in archived_files
     assert not any(name.endswith(".zip") for name in archived_files)  # no models
+    # the training statistics (D, shares, PPO's losses) stay plottable: plot --key / progress_table.py
+    assert os.path.join("spread-ppo-edrd-s0", "ppo", "spread_1", "progress.csv") in archived_files
     fake_run(later, bm.Cell("spread", "ppo", "edrd", bm.Variant(), 2), -22.0, -40.0)
     merged = report.write_report([archive, later], str(tmp_path / "out"), reps=200, plots=False)
     assert sorted(r.row["seed"] for r in merged["runs"]) == [0, 1, 2]

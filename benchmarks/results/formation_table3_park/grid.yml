@@ -4,6 +4,7 @@ algos:
 envs:
 - formation-32-0.15
 - formation-32-0.05
+- formation-64-0.15
 exclude:
 - algo: recurrent_ppo
   reward: edrd

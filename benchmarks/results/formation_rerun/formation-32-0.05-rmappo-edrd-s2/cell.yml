@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 48.05333333333334
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_collapse/formation-32-0.05-rmappo-edrd-s2/rmappo/formation-32-0.05_1
+seed: 2
+status: done
+updated: '2026-12-21T12:36:28Z'
+variant: default
+variant_args: []
+wall_time_s: 1499.2

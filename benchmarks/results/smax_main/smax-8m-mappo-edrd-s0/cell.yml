@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-8m
+executor: local
+final_mean_team_return: 1.1062500053085387
+n_demos: null
+reward: edrd
+run_folder: /work/bench/smax_main/smax-8m-mappo-edrd-s0/mappo/smax-8m_1
+seed: 0
+status: done
+updated: '2026-12-21T12:19:48Z'
+variant: default
+variant_args: []
+wall_time_s: 5377.9
