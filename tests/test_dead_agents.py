@@ -63,6 +63,19 @@ def test_dead_slots_get_nothing_and_the_living_share_r():
     assert [bool(infos[slot]["TimeLimit.truncated"]) for slot in range(3)] == [False, False, True]
 
 
+@pytest.mark.parametrize("mode", ["uniform", "edrd"])
+def test_dropping_dead_shares_pays_the_living_no_more_when_a_teammate_dies(mode):
+    venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
+    venv = EDRDRewardWrapper(venv, make_demos(), layout=layout, mode=mode, dead_shares="drop")
+    venv.reset()
+    for t in range(1, 6):
+        _, _, _, infos = venv.step(np.zeros(venv.num_envs, dtype=np.int64))
+        shares = np.array([info["reward_share"] for info in infos])
+        living = np.array([t <= 1, t <= 3, True])
+        assert shares.sum() == pytest.approx(living.sum() / 3)  # the dead agents' part is paid to no one
+        assert (shares[~living] == 0).all()
+
+
 def test_the_monitor_reports_the_living_agents_team_return():
     venv, _ = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
     venv.reset()

@@ -129,6 +129,16 @@ def test_uniform_mix_ends_are_the_paper_and_uniform_shares():
         mix_with_uniform(paper, 1.5)
 
 
+def test_dropping_dead_shares_keeps_each_living_share_at_its_full_team_value():
+    from edrd_sb3.core.decomposition import drop_dead_shares, normalize_weights
+
+    active = np.array([[True, True, False], [True, True, True]])
+    shares = normalize_weights(np.ones((2, 3)), active)  # uniform: 1/2 each once agent 2 of team 0 died
+    dropped = drop_dead_shares(shares, active)
+    np.testing.assert_allclose(dropped, np.full((2, 3), 1 / 3) * active)  # no windfall from a teammate's death
+    np.testing.assert_allclose(drop_dead_shares(shares, None), shares)
+
+
 def test_share_entropy_bounds():
     assert share_entropy(np.array([[1 / 3] * 3]))[0] == pytest.approx(np.log(3))
     assert share_entropy(np.array([[1.0, 0.0, 0.0]]))[0] == pytest.approx(0.0)

@@ -55,6 +55,22 @@ def check_uniform_mix(uniform_mix: float) -> float:
     return float(uniform_mix)
 
 
+DEAD_SHARES = ("redistribute", "drop")
+
+
+def drop_dead_shares(shares: np.ndarray, active: Optional[np.ndarray]) -> np.ndarray:
+    """
+    Shares with the dead agents' part dropped instead of handed to the living: ``shares * n_active / n``,
+    so the living agents' shares average ``1 / n`` however many teammates died (their sum is then
+    ``n_active / n`` of R, not all of it). Without this a unit's share grows when a teammate dies.
+    """
+    shares = np.asarray(shares, dtype=np.float64)
+    if active is None:
+        return shares
+    active = np.asarray(active, dtype=bool)
+    return shares * (active.sum(axis=-1, keepdims=True) / active.shape[-1])
+
+
 def mix_with_uniform(shares: np.ndarray, uniform_mix: float, active: Optional[np.ndarray] = None) -> np.ndarray:
     """
     ``(1 - uniform_mix) * shares + uniform_mix / n_active``: still sums to 1 per team, and no active

@@ -9,7 +9,9 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepR
 
 from edrd_sb3.core.decomposition import (
     DEFAULT_EPS,
+    DEAD_SHARES,
     check_uniform_mix,
+    drop_dead_shares,
     imitation_rewards,
     normalize_weights,
     reward_shares,
@@ -124,6 +126,9 @@ class EDRDRewardWrapper(VecEnvWrapper):
     :param team_reduction: how slot rewards make the team reward, ``"mean"`` or ``"sum"``
     :param uniform_mix: with ``mode="edrd"``, the weight of uniform shares mixed into the
         discriminator's (0: the paper's shares; see :func:`edrd_sb3.core.decomposition.mix_with_uniform`)
+    :param dead_shares: ``"redistribute"`` (default: the living split all of R, so shares sum to 1) or
+        ``"drop"`` (modes ``edrd``/``uniform``: a dead agent's part of R is paid to no one, see
+        :func:`edrd_sb3.core.decomposition.drop_dead_shares`)
     :param reward_model: an existing :class:`~edrd_sb3.core.reward_model.EDRDRewardModel`
     :param eps: clipping of D away from 0 and 1
     :param seed: seed of a reward model built here
@@ -144,6 +149,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
         bonus_coef: float = 0.0,
         team_reduction: str = DEFAULT_TEAM_REDUCTION,
         uniform_mix: float = 0.0,
+        dead_shares: str = "redistribute",
         reward_model: Optional[EDRDRewardModel] = None,
         eps: float = DEFAULT_EPS,
         seed: Optional[int] = None,
@@ -166,6 +172,9 @@ class EDRDRewardWrapper(VecEnvWrapper):
         self.bonus_coef = float(bonus_coef)
         self.team_reduction = team_reduction
         self.uniform_mix = check_uniform_mix(uniform_mix)  # now, not at the first step
+        if dead_shares not in DEAD_SHARES:
+            raise ValueError(f"dead_shares must be one of {DEAD_SHARES}, got {dead_shares!r}.")
+        self.dead_shares = dead_shares
         self.eps = eps
         if reward_model is not None and (demonstrations is not None or reward_model_kwargs):
             raise ValueError("Pass either reward_model= or demonstrations (with its settings), not both.")
@@ -264,12 +273,16 @@ class EDRDRewardWrapper(VecEnvWrapper):
         self._last_obs = np.array(obs, copy=True)
         return obs, new_rewards.astype(np.float32), dones, infos
 
+    def _drop_dead(self, shares: np.ndarray, active: Optional[np.ndarray]) -> np.ndarray:
+        return drop_dead_shares(shares, active) if self.dead_shares == "drop" else shares
+
     def _rewrite(self, rewards: np.ndarray, team_r: np.ndarray, active: Optional[np.ndarray]):
         n_agents = self.layout.n_agents
         if not self.uses_discriminator:
             shares = normalize_weights(np.ones((self.layout.n_teams, n_agents)), active)
             if self.mode == "team":
                 return rewards, shares.reshape(-1)
+            shares = self._drop_dead(shares, active)
             return (shares * team_r[:, None]).reshape(-1), shares.reshape(-1)
         assert self.reward_model is not None
         obs = strip_action_mask(self._last_obs, self.observation_space)
@@ -279,7 +292,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
             new_rewards = imitation_rewards(d, active, self.eps)
             shares = normalize_weights(np.ones_like(d), active)
         elif self.mode == "edrd":
-            shares = reward_shares(d, team_r, self.sign_aware, active, self.eps, self.uniform_mix)
+            shares = self._drop_dead(reward_shares(d, team_r, self.sign_aware, active, self.eps, self.uniform_mix), active)
             self.reward_model.record_shares(shares)
             new_rewards = rewards_from_shares(shares, d, team_r, self.bonus_coef, active, self.eps)
         else:  # team or uniform, with an imitation bonus on top
