@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-3m
+executor: local
+final_mean_team_return: 0.7229167022742331
+n_demos: null
+reward: uniform
+run_folder: /work/bench/smax_uniform/smax-3m-mappo-uniform-s0/mappo/smax-3m_1
+seed: 0
+status: done
+updated: '2026-12-21T13:16:19Z'
+variant: default
+variant_args: []
+wall_time_s: 3367.2
