@@ -78,6 +78,14 @@ def open_edrd_run(path: str) -> Tuple[str, str, RunPaths, Any, EDRDRewardModel]:
     return root, env_name, paths, env, reward_model
 
 
+OUTCOMES = ("goal", "won", "collision", "lost", "time limit")
+
+
+def outcome_groups(rows: Dict[str, List[Dict[str, Any]]]) -> List[Tuple[str, List[Dict[str, Any]]]]:
+    """The episodes of each outcome that occurred, in table order."""
+    return [(name, rows[name]) for name in OUTCOMES if rows.get(name)]
+
+
 def agent_type_names(env_name: str, agents: List[str], saved: Any) -> Tuple[str, ...]:
     """Each agent's type as the discriminators split them: the run's ``--agent-types``, the spec's, else the name's prefix."""
     return env_agent_types(env_name, agents, saved) or tuple(default_agent_type(a) for a in agents)
@@ -90,10 +98,7 @@ def print_type_table(rows: Dict[str, List[Dict[str, Any]]], types: Tuple[str, ..
     header = " | ".join(f"one {t} ({len(members[t])}): share-return / D" for t in names)
     print(f"\n| outcome | episodes | {header} |")
     print("|---|---|" + "---|" * len(names))
-    for name in ("goal", "won", "collision", "lost", "time limit"):
-        group = rows.get(name, [])
-        if not group:
-            continue
+    for name, group in outcome_groups(rows):
         share = np.stack([r["agent_share"] for r in group])
         d = np.stack([r["agent_d"] for r in group])
         cells = " | ".join(f"{share[:, members[t]].mean():.2f} / {d[:, members[t]].mean():.3f}" for t in names)
@@ -131,10 +136,7 @@ def main() -> None:
     ranks = " | ".join(f"rank {i} share-return" for i in range(n))
     print(f"\n| outcome | episodes | steps | team return | team return / {n} | {ranks} | penalty share rank 0..{n - 1} |")
     print("|---|---|---|---|---|" + "---|" * n + "---|")
-    for name in ("goal", "won", "collision", "lost", "time limit"):
-        group = rows.get(name, [])
-        if not group:
-            continue
+    for name, group in outcome_groups(rows):
         share = np.stack([r["share"] for r in group])
         penalty = np.stack([r["penalty_share"] for r in group])
         cells = " | ".join(f"{m:.2f}" for m in share.mean(axis=0))

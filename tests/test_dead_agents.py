@@ -76,6 +76,12 @@ def test_dropping_dead_shares_pays_the_living_no_more_when_a_teammate_dies(mode)
         assert (shares[~living] == 0).all()
 
 
+def test_an_unknown_dead_shares_setting_names_the_valid_ones():
+    venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
+    with pytest.raises(ValueError, match=r"dead_shares must be one of \('redistribute', 'drop'\), got 'dorp'"):
+        EDRDRewardWrapper(venv, make_demos(), layout=layout, dead_shares="dorp")
+
+
 def test_the_monitor_reports_the_living_agents_team_return():
     venv, _ = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
     venv.reset()
