@@ -40,12 +40,12 @@ def window_means(columns: Dict[str, np.ndarray], keys: Sequence[str], every: flo
     return rows
 
 
-def progress_run_folder(path: str) -> str:
-    """The one run folder at or below ``path`` with a ``progress.csv`` (finished or still training)."""
-    found = sorted(os.path.dirname(f) for f in glob.glob(os.path.join(path, "**", "progress.csv"), recursive=True))
+def one_run_folder(path: str, holding: str = "progress.csv", hint: str = " (runs write progress.csv since 2026-12-21)") -> str:
+    """The one run folder at or below ``path`` with a file ``holding`` (finished or still training)."""
+    found = sorted(os.path.dirname(f) for f in glob.glob(os.path.join(path, "**", holding), recursive=True))
     if len(found) != 1:
-        raise SystemExit(f"Expected one run folder with a progress.csv under {path}, found {len(found)}: {found[:5]}; "
-                         "point this at one run folder or benchmark cell (runs write progress.csv since 2026-12-21).")
+        raise SystemExit(f"Expected one run folder with a {holding} under {path}, found {len(found)}: {found[:5]}; "
+                         f"point this at one run folder or benchmark cell{hint}.")
     return found[0]
 
 
@@ -55,7 +55,7 @@ def main() -> None:
     parser.add_argument("--every", type=float, default=250_000, help="window width in timesteps")
     parser.add_argument("--keys", nargs="*", default=None, help="progress.csv columns (default: see above)")
     args = parser.parse_args()
-    root = progress_run_folder(args.run)
+    root = one_run_folder(args.run)
     columns = load_progress(RunPaths(root, ""))
     if args.keys:
         missing = [k for k in args.keys if k not in columns]

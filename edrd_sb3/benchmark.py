@@ -23,7 +23,7 @@ import sys
 from typing import Any, Dict, Optional, Sequence, Tuple
 
 from edrd_sb3.zoo import benchmark as bm
-from edrd_sb3.zoo.errors import EXIT_SIGINT
+from edrd_sb3.zoo.errors import EXIT_SIGINT, MissingExtraError
 
 
 def variant_rename(text: str) -> Tuple[str, str]:
@@ -172,7 +172,7 @@ def cli() -> None:
     """Entry point: mistakes and missing extras end with one ``error:`` line instead of a traceback."""
     try:
         result = main()
-    except (bm.GridError, bm.MissingExtraError, FileNotFoundError, ValueError, KeyError) as err:
+    except (bm.GridError, MissingExtraError, FileNotFoundError, ValueError, KeyError) as err:
         message = err.args[0] if isinstance(err, KeyError) and err.args else err
         print(f"python -m edrd_sb3.benchmark: error: {message}", file=sys.stderr)
         sys.exit(2)

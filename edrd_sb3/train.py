@@ -121,7 +121,7 @@ def main(argv: Optional[Sequence[str]] = None) -> Dict[str, Any]:
     if args.num_threads > 0:
         th.set_num_threads(args.num_threads)
     if args.optimize_hyperparameters:
-        from edrd_sb3.zoo.benchmark import MissingExtraError
+        from edrd_sb3.zoo.errors import MissingExtraError
         from edrd_sb3.zoo.optimize import optimize
 
         try:

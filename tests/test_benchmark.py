@@ -12,6 +12,7 @@ import yaml
 from edrd_sb3 import benchmark, collect_demonstrations, save_demonstrations, train
 from edrd_sb3.zoo import benchmark as bm
 from edrd_sb3.zoo import report
+from edrd_sb3.zoo.errors import MissingExtraError, require
 from edrd_sb3.zoo.runs import RunPaths
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -312,8 +313,8 @@ def test_grid_file_and_errors(tmp_path, capsys, monkeypatch):
         benchmark.cli()
     err = capsys.readouterr().err
     assert exit_info.value.code == 2 and err.count("\n") == 1 and "error: Unknown reward mode(s) ['nonsense']" in err
-    with pytest.raises(bm.MissingExtraError, match=r"pip install 'edrd_sb3\[hpo\]'"):
-        bm.require("optuna_is_not_installed_here", "hpo")
+    with pytest.raises(MissingExtraError, match=r"pip install 'edrd_sb3\[hpo\]'"):
+        require("optuna_is_not_installed_here", "hpo")
 
 
 def test_ray_grid_returns_results_as_data(tmp_path, tiny_demos, monkeypatch):

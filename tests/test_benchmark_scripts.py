@@ -63,6 +63,27 @@ def test_formation_endings_accounts_for_every_episode(tmp_path):
     assert proc.returncode != 0 and "`benchmark archive` keeps no models" in proc.stderr
 
 
+def test_checkpoint_scores_scores_every_snapshot_on_the_held_out_maps(tmp_path):
+    from edrd_sb3 import train
+
+    train.main(["--algo", "ppo", "--env", "formation-32-0.15", "--reward", "edrd", "-n", "192", "-f", str(tmp_path),
+                "--verbose", "0", "--eval-freq", "32", "--eval-episodes", "1", "--final-eval-episodes", "0",
+                "--save-freq", "64", "--env-kwargs", "n_maps:3",
+                "-params", "n_envs:1", "n_steps:32", "batch_size:32", "n_epochs:1", "n_demos:16"])
+    plot = tmp_path / "scores.png"
+    out = run_script("checkpoint_scores.py", str(tmp_path), "-n", "3", "--plot", str(plot))
+    assert "held-out episodes" in out and "3 episodes" in out
+    rows = [line.split("|") for line in out.splitlines() if re.match(r"\| (checkpoint \d+|best_model.zip|final model) \|", line)]
+    checkpoints = sorted(p for p in os.listdir(next(tmp_path.glob("ppo/*"))) if re.match(r"rl_model_\d+_steps\.zip", p))
+    assert [row[1].strip() for row in rows] == [f"checkpoint {s}" for s in sorted(int(re.findall(r"\d+", p)[0]) for p in checkpoints)] + [
+        "best_model.zip", "final model"]
+    assert len(checkpoints) >= 2
+    for row in rows:  # success on three maps: a mean in [0, 1] inside its bootstrap interval
+        mean, low, high = (float(x) for x in re.findall(r"[0-9.]+", row[2]))
+        assert 0 <= low <= mean <= high <= 1
+    assert plot.stat().st_size > 0
+
+
 def test_formation_endings_says_where_a_team_that_ran_out_of_time_stalled(monkeypatch):
     monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
     from formation_endings import LastMove, stall

@@ -33,7 +33,7 @@ import yaml
 from edrd_sb3.core.atomic import atomic_path, atomic_write_text
 from edrd_sb3.sb3.reward_wrapper import REWARD_MODES
 from edrd_sb3.zoo import hyperparams as hp
-from edrd_sb3.zoo.errors import EXIT_SIGINT, EXIT_SIGTERM
+from edrd_sb3.zoo.errors import EXIT_SIGINT, EXIT_SIGTERM, require
 from edrd_sb3.zoo.runs import RunPaths, run_ids
 
 CELL_STATE = "cell.yml"
@@ -45,22 +45,6 @@ EXCLUDE_KEYS = ("env", "algo", "reward", "variant", "seed")
 
 class GridError(ValueError):
     """A grid file or command line that does not describe a grid."""
-
-
-class MissingExtraError(ImportError):
-    """An optional dependency is not installed; the message names the pip install to run."""
-
-
-def require(module: str, extra: str) -> Any:
-    """Import ``module`` or fail with one line naming ``pip install 'edrd_sb3[<extra>]'``."""
-    import importlib
-
-    try:
-        return importlib.import_module(module)
-    except ImportError as err:
-        raise MissingExtraError(
-            f"{module.split('.')[0]} is not installed: pip install 'edrd_sb3[{extra}]' (from a checkout: pip install -e '.[{extra}]')."
-        ) from err
 
 
 @dataclasses.dataclass(frozen=True)

@@ -6,12 +6,13 @@ seeds of one curve, and drawing them (matplotlib).
 import csv
 import os
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from edrd_sb3.core.atomic import atomic_path
 from edrd_sb3.envs.registry import import_env_modules, make_parallel_env
+from edrd_sb3.zoo.errors import require
 from edrd_sb3.zoo.runs import RunPaths, read_run_yaml, run_env_kwargs
 
 GROUP_BY = ("reward", "algo", "none")
@@ -221,6 +222,15 @@ def aggregate_final(curves: Sequence[Curve]) -> Optional[Tuple[float, float, flo
     return float(steps.mean()), float(means.mean()), float(means.std())
 
 
+def pyplot() -> Any:
+    """matplotlib's pyplot on the file-only Agg backend (or one line naming the ``plots`` extra to install)."""
+    matplotlib = require("matplotlib", "plots")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
 def draw_curves(ax, groups: Dict[str, List[Curve]], ylabel: str) -> None:
     """One line (mean) and band (+- std over seeds) per group on ``ax``, train's final evaluation as a marker."""
     for label, curves in groups.items():
@@ -246,13 +256,7 @@ def plot_panels(
     xlabel: str = "timesteps (agent slot steps)",
 ) -> str:
     """One panel per ``(ylabel, groups)``, stacked over a shared x axis; save a PNG atomically."""
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as err:
-        raise ImportError("Plotting needs matplotlib: pip install 'edrd_sb3[plots]' (or pip install matplotlib).") from err
+    plt = pyplot()
     height = 4.5 if len(panels) == 1 else 2.4 * len(panels) + 0.6
     fig, axes = plt.subplots(len(panels), 1, figsize=(7.5, height), sharex=True, squeeze=False)
     for ax, (ylabel, groups) in zip(axes[:, 0], panels):

@@ -27,6 +27,22 @@ class ConfigurationError(ValueError):
     """A run cannot start as configured; the message says what is wrong and what to do."""
 
 
+class MissingExtraError(ImportError):
+    """An optional dependency is not installed; the message names the pip install to run."""
+
+
+def require(module: str, extra: str) -> Any:
+    """Import ``module`` or fail with one line naming ``pip install 'edrd_sb3[<extra>]'``."""
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError as err:
+        raise MissingExtraError(
+            f"{module.split('.')[0]} is not installed: pip install 'edrd_sb3[{extra}]' (from a checkout: pip install -e '.[{extra}]')."
+        ) from err
+
+
 USER_ERRORS: Tuple[Type[BaseException], ...] = (
     ConfigurationError,
     DemonstrationError,

@@ -20,7 +20,9 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from edrd_sb3.zoo.benchmark import CELL_STATE, GRID_FILE, finished_run_folders, load_curve, read_yaml, require
+from edrd_sb3.zoo.benchmark import CELL_STATE, GRID_FILE, finished_run_folders, load_curve, read_yaml
+from edrd_sb3.zoo.curves import pyplot
+from edrd_sb3.zoo.errors import require
 from edrd_sb3.zoo.runs import RunPaths
 
 REFERENCE_REWARD = "edrd"
@@ -395,7 +397,7 @@ def plot_learning_curves(runs: Sequence[Run], out_dir: str, reps: int = 2_000, m
     final evaluation marked at the end (mean ± CI over seeds). With ``metric`` (an env metric such as
     ``success``) that metric instead of the team return, in ``curves_<env>_<algo>_<metric>.png``.
     Returns the files written."""
-    plt = _pyplot()
+    plt = pyplot()
     final_key, key = score_keys(metric)
     written = []
     for (env, algo), methods in _groups(runs).items():
@@ -428,7 +430,7 @@ def plot_demo_count(runs: Sequence[Run], out_dir: str, reps: int = 2_000, score:
     written = []
     key = score_keys(score)[0]
     for (env, algo), methods in _groups([r for r in runs if r.row.get("n_demos") is not None and r.row.get(key) is not None]).items():
-        plt = _pyplot()
+        plt = pyplot()
         by_reward: Dict[str, Dict[int, List[float]]] = {}
         for rs in methods.values():
             for r in rs:
@@ -496,7 +498,7 @@ def plot_variant_bars(runs: Sequence[Run], out_dir: str, metrics: Sequence[str],
     per_metric = {m: variant_metric_values(runs, m) for m in metrics}
     written = []
     for env, algo in dict.fromkeys(g for values in per_metric.values() for g in values):
-        plt = _pyplot()
+        plt = pyplot()
         fig, axes = plt.subplots(1, len(metrics), figsize=(4.5 * len(metrics), 4), squeeze=False)
         for ax, metric in zip(axes[0], metrics):
             variants = per_metric[metric].get((env, algo), {})
@@ -525,14 +527,6 @@ def _save_figure(plt: Any, fig: Any, path: str) -> str:
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
-
-
-def _pyplot() -> Any:
-    matplotlib = require("matplotlib", "plots")
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None, reps: int = 10_000, plots: bool = True,
@@ -656,7 +650,7 @@ def tsne_figure(
     embedding = manifold.TSNE(
         n_components=2, perplexity=min(perplexity, (len(stacked) - 1) / 3.0), init="pca", random_state=seed
     ).fit_transform(stacked)
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 5))
     start = 0
     for i, (name, rows) in enumerate(features.items()):

@@ -1,0 +1,141 @@
+"""
+How a run's held-out score moved during training: every checkpoint (``--save-freq``), the best model and the
+final model, each scored the way train's final evaluation scores the final model.
+
+The periodic evaluations in ``evaluations.npz`` play few episodes (10) on the *training* maps; this replays
+every saved snapshot on the final evaluation's held-out episodes (for formation: each held-out map once), so a
+collapse or a best-of-training model can be read with 100 episodes a point. Prints a markdown table of the
+metric's mean with a 95 % bootstrap interval over episodes, the team return and the episode length, and with
+``--plot`` draws the metric against timesteps. Works on a run that is still training (it scores the
+checkpoints saved so far).
+
+    python benchmarks/checkpoint_scores.py bench/formation_table3_park/formation-64-0.15-rmappo-edrd-s0
+    python benchmarks/checkpoint_scores.py RUN --metric collision -n 50 --plot docs/img/run_checkpoints.png
+"""
+
+import argparse
+import io
+import os
+import re
+from typing import Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from edrd_sb3 import evaluate
+from edrd_sb3.core.atomic import atomic_path
+from edrd_sb3.zoo.curves import pyplot
+from edrd_sb3.zoo.runs import RunPaths, run_log_folder
+from progress_table import one_run_folder  # benchmarks/: the one run folder under a path
+
+METRIC_PREFERENCE = ("success", "win_rate", "team_return")  # the default metric: the first one the env reports
+CHECKPOINT_STEPS = re.compile(r"rl_model_(\d+)_steps\.zip$")
+
+
+def mean_interval(values: np.ndarray, reps: int = 2000, seed: int = 0) -> Tuple[float, float, float]:
+    """The mean of ``values`` (NaNs skipped) and a 95 % percentile-bootstrap interval of it over the entries."""
+    values = np.asarray(values, dtype=np.float64)
+    values = values[np.isfinite(values)]
+    if len(values) == 0:
+        return np.nan, np.nan, np.nan
+    rng = np.random.default_rng(seed)
+    means = values[rng.integers(0, len(values), size=(reps, len(values)))].mean(axis=1)
+    low, high = np.percentile(means, [2.5, 97.5])
+    return float(values.mean()), float(low), float(high)
+
+
+def pick_metric(results: Dict[str, np.ndarray], metric: Optional[str]) -> str:
+    """``metric`` if the evaluation reported it, else the first of :data:`METRIC_PREFERENCE` it did."""
+    if metric is not None:
+        if metric not in results:
+            raise SystemExit(f"--metric {metric!r} is not among the evaluation's metrics: {sorted(results)}.")
+        return metric
+    return next(name for name in METRIC_PREFERENCE if name in results)
+
+
+def snapshots(paths: RunPaths, with_best: bool) -> List[Tuple[str, Optional[int], List[str]]]:
+    """(label, timesteps or None, the ``evaluate`` flags that load it) of every checkpoint, then best, then final."""
+    found = []
+    for path in paths.checkpoints():
+        steps = int(CHECKPOINT_STEPS.search(path).group(1))
+        found.append((f"checkpoint {steps}", steps, ["--load-checkpoint", str(steps)]))
+    if with_best and os.path.isfile(paths.best_model):
+        found.append(("best_model.zip", None, ["--load-best"]))
+    if os.path.isfile(paths.final_model):
+        found.append(("final model", None, []))
+    if not found:
+        raise SystemExit(f"{paths.root} holds no checkpoints and no final model (`benchmark archive` keeps no models; "
+                         "point this at the run's own folder, and train with --save-freq N for checkpoints).")
+    return found
+
+
+def score_run(folder: str, n_episodes: Optional[int], with_best: bool) -> List[Tuple[str, Optional[int], Dict[str, np.ndarray]]]:
+    """Each snapshot's per-episode results of ``evaluate`` (the run's own held-out episodes and env kwargs)."""
+    args = RunPaths(folder, "").read_args()
+    env, algo = str(args["env"]), str(args["algo"])
+    paths = RunPaths(folder, env)
+    exp_id = os.path.basename(folder).rsplit("_", 1)[-1]
+    base = ["--algo", algo, "--env", env, "-f", run_log_folder(paths), "--exp-id", exp_id]
+    if n_episodes is not None:
+        base += ["-n", str(n_episodes)]
+    scored = []
+    for label, steps, flags in snapshots(paths, with_best):
+        results = evaluate.main([*base, *flags], out=io.StringIO())
+        scored.append((label, steps, results))
+        print(f"scored {label}", flush=True)
+    return scored
+
+
+def print_table(scored: Sequence[Tuple[str, Optional[int], Dict[str, np.ndarray]]], metric: str) -> None:
+    episodes = len(scored[0][2]["team_return"])
+    print(f"\n| snapshot | {metric} (mean [95 % CI over {episodes} episodes]) | team return | episode length |")
+    print("|---|---|---|---|")
+    for label, _, results in scored:
+        mean, low, high = mean_interval(results[metric])
+        length = results.get("episode_length", results.get("ep_length", np.full(1, np.nan)))
+        print(f"| {label} | {mean:.2f} [{low:.2f}, {high:.2f}] | {np.mean(results['team_return']):.2f} | {np.nanmean(length):.1f} |")
+
+
+def plot_scores(scored: Sequence[Tuple[str, Optional[int], Dict[str, np.ndarray]]], metric: str, out: str, title: str) -> None:
+    plt = pyplot()
+    points = [(steps, mean_interval(results[metric])) for _, steps, results in scored if steps is not None]
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    if points:
+        x = np.array([p[0] for p in points], dtype=float)
+        y = np.array([p[1] for p in points])
+        ax.plot(x, y[:, 0], marker="o", label="checkpoints")
+        ax.fill_between(x, y[:, 1], y[:, 2], alpha=0.2)
+    for label, steps, results in scored:
+        if steps is None:
+            ax.axhline(mean_interval(results[metric])[0], linestyle="--" if "best" in label else ":", color="gray", label=label)
+    ax.set_xlabel("timesteps")
+    ax.set_ylabel(f"{metric} (held-out)")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    with atomic_path(out) as tmp:
+        fig.savefig(tmp, dpi=120, format="png")
+    plt.close(fig)
+    print(f"Saved {out}")
+
+
+def main(argv: Optional[Sequence[str]] = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("run", help="a run folder (or a benchmark cell holding one)")
+    parser.add_argument("-n", "--episodes", type=int, default=None,
+                        help="episodes per snapshot (default: evaluate's, 10; formation plays each held-out map once with -n 100)")
+    parser.add_argument("--metric", default=None, help="default: success (formation), win_rate (SMAX), else team_return")
+    parser.add_argument("--no-best", action="store_true", help="leave best_model.zip out")
+    parser.add_argument("--plot", metavar="OUT.png", default=None, help="also draw the metric over timesteps")
+    args = parser.parse_args(argv)
+    folder = one_run_folder(args.run, holding="args.yml", hint="")
+    scored = score_run(folder, args.episodes, not args.no_best)
+    metric = pick_metric(scored[0][2], args.metric)
+    print(f"\n{folder}: held-out episodes of train's final evaluation (python -m edrd_sb3.evaluate per snapshot)")
+    print_table(scored, metric)
+    if args.plot:
+        plot_scores(scored, metric, args.plot, os.path.relpath(folder))
+
+
+if __name__ == "__main__":
+    main()
