@@ -30,12 +30,13 @@ from edrd_sb3.envs.registry import env_agent_types, evaluation_env_kwargs, make_
 from edrd_sb3.sb3.policy_expert import SB3PolicyExpert
 from edrd_sb3.sb3.team_evaluation import TEST_SEED_OFFSET
 from edrd_sb3.zoo import hyperparams as hp
-from edrd_sb3.zoo.gif import run_reward_model
+from edrd_sb3.zoo.gif import episode_shares, run_reward_model
 from edrd_sb3.zoo.runs import RunPaths, run_env_kwargs, vecnormalize_for_model
 from share_returns import find_run_folder  # benchmarks/: the one finished run folder under a path
 
 
 TAIL = 20  # steps of the trail looked at for agents that never arrive
+PARKING_KEYS = ("parked_share", "walking_share", "parked_d", "walking_d", "walking_gain_share")
 
 
 class LastMove(BaseParallelWrapper):
@@ -44,6 +45,7 @@ class LastMove(BaseParallelWrapper):
 
     def reset(self, seed=None, options=None):
         out = self.env.reset(seed=seed, options=options)
+        self.start = [tuple(p) for p in self.env.unwrapped.positions]
         self.trail = []
         return out
 
@@ -80,6 +82,46 @@ def crasher(env: LastMove) -> Optional[int]:
         if not (0 <= r < height and 0 <= c < width) or base.obstacles[r, c]:
             return i
     return None
+
+
+def parked_before(env: LastMove) -> np.ndarray:
+    """``[T, n_agents]``: the agent stood on its goal cell before step t (where ``park_on_goal`` holds it there)."""
+    goals = [tuple(g) for g in env.unwrapped.goals]
+    before = [env.start, *env.trail[:-1]]
+    return np.array([[cell == goal for cell, goal in zip(step, goals)] for step in before], dtype=bool)
+
+
+def add_parking_shares(total: Dict[int, Dict[str, List[float]]], parked: np.ndarray, shares: np.ndarray,
+                       scores: np.ndarray, team_rewards: np.ndarray) -> None:
+    """Add one episode to ``total``: per number of parked agents k, the shares and D of the parked and of the
+    walking agents over the steps with k parked, and the walking agents' shares of the steps whose team
+    reward is positive (the progress that teaches them to walk)."""
+    for t in range(len(parked)):
+        row = total.setdefault(int(parked[t].sum()), {key: [] for key in PARKING_KEYS})
+        row["parked_share"] += shares[t, parked[t]].tolist()
+        row["walking_share"] += shares[t, ~parked[t]].tolist()
+        row["parked_d"] += scores[t, parked[t]].tolist()
+        row["walking_d"] += scores[t, ~parked[t]].tolist()
+        if team_rewards[t] > 0:
+            row["walking_gain_share"] += shares[t, ~parked[t]].tolist()
+
+
+def _mean(values: List[float]) -> str:
+    return f"{np.mean(values):.3f}" if values else "–"
+
+
+def print_parking(total: Dict[int, Dict[str, List[float]]], n_agents: int) -> None:
+    """What the discriminator pays parked and walking agents, by how many stand parked on their goals."""
+    if not total:
+        return
+    print(f"\nShares by parking (every step of every episode; uniform shares would pay each agent {1 / n_agents:.3f}):\n")
+    print("| agents parked | agent-steps parked / walking | share: parked / walking | D: parked / walking "
+          "| walking agent's share of a positive team reward |")
+    print("|---|---|---|---|---|")
+    for k in sorted(total):
+        row = total[k]
+        print(f"| {k} | {len(row['parked_share'])} / {len(row['walking_share'])} | {_mean(row['parked_share'])} / "
+              f"{_mean(row['walking_share'])} | {_mean(row['parked_d'])} / {_mean(row['walking_d'])} | {_mean(row['walking_gain_share'])} |")
 
 
 def ending(env: LastMove, episode: Dict[str, Any], reward_model: Optional[Any], decomposition: Dict[str, Any]) -> Dict[str, object]:
@@ -133,9 +175,14 @@ def main() -> None:
     reward_model = run_reward_model(paths, model_path, env, agent_types)
     decomposition = hp.split_edrd(paths.read_config())[0]
     endings: List[Dict[str, object]] = []
+    parking: Dict[int, Dict[str, List[float]]] = {}
     for k in range(n_maps):
         episode = run_episode(env, expert, seed + k, {"map_index": k % env.unwrapped.n_maps})
         endings.append(ending(env, episode, reward_model, decomposition))
+        if reward_model is not None and env.unwrapped.park_on_goal:
+            shares, scores = episode_shares(reward_model, episode, bool(decomposition["sign_aware"]),
+                                            float(decomposition["uniform_mix"]), env.observation_space(env.possible_agents[0]))
+            add_parking_shares(parking, parked_before(env), shares, scores, np.asarray(episode["team_rewards"]))
 
     print(f"{model_path}: {n_maps} episodes, map k of the {args.pool!r} pool in episode k, env kwargs {kwargs}")
     print(f"goals of agents 0..{len(env.possible_agents) - 1}: {env.unwrapped.goals.tolist()}\n")
@@ -156,6 +203,7 @@ def main() -> None:
         agents = ", ".join(f"{i}: {n}" for i, n in sorted(who.items())) or "–"
         print(f"| {outcome} | {count} | {on_goal} | {left} | {dist} | {agents} | {d} | {share} |")
     print_stalls([e for e in endings if e["outcome"] == "time limit"])
+    print_parking(parking, len(env.possible_agents))
 
 
 def print_stalls(stalled: List[Dict[str, object]]) -> None:

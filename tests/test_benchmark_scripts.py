@@ -54,6 +54,13 @@ def test_formation_endings_accounts_for_every_episode(tmp_path):
         if row[1].strip() in ("collision: border", "collision: obstacle"):
             d_crasher, d_others = (float(x) for x in row[7].split("/"))
             assert 0 <= d_crasher <= 1 and 0 <= d_others <= 1 and 0 <= float(row[8]) <= 1
+    # every agent-step is counted once, parked or walking: k parked agents and 3 - k walking ones per step
+    parking = [line.split("|") for line in out.split("Shares by parking")[1].splitlines() if re.match(r"\| \d \|", line)]
+    assert parking
+    for row in parking:
+        k = int(row[1])
+        n_parked, n_walking = (int(x) for x in row[2].split("/"))
+        assert n_parked * (3 - k) == n_walking * k and n_parked + n_walking > 0
     # an archive keeps no models: the script says where to point it instead of failing on a missing file
     from edrd_sb3.zoo.benchmark import archive_benchmark
 
@@ -82,6 +89,21 @@ def test_checkpoint_scores_scores_every_snapshot_on_the_held_out_maps(tmp_path):
         mean, low, high = (float(x) for x in re.findall(r"[0-9.]+", row[2]))
         assert 0 <= low <= mean <= high <= 1
     assert plot.stat().st_size > 0
+
+
+def test_formation_endings_splits_the_shares_between_parked_and_walking_agents(monkeypatch):
+    monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
+    from formation_endings import add_parking_shares
+
+    parked = np.array([[False, False, False], [True, False, False], [True, True, False]])
+    shares = np.array([[0.2, 0.3, 0.5], [0.6, 0.3, 0.1], [0.45, 0.45, 0.1]])
+    scores = np.array([[0.1, 0.2, 0.3], [0.9, 0.5, 0.1], [0.8, 0.8, 0.2]])
+    total = {}
+    add_parking_shares(total, parked, shares, scores, np.array([1.0, -1.0, 2.0]))
+    assert total[0]["walking_share"] == [0.2, 0.3, 0.5] and total[0]["parked_share"] == []
+    assert total[1]["parked_share"] == [0.6] and total[1]["walking_d"] == [0.5, 0.1]
+    assert total[1]["walking_gain_share"] == []  # the team reward of that step was negative
+    assert total[2]["walking_gain_share"] == [0.1] and total[2]["parked_d"] == [0.8, 0.8]
 
 
 def test_formation_endings_says_where_a_team_that_ran_out_of_time_stalled(monkeypatch):
