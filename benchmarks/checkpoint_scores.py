@@ -134,7 +134,8 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     print(f"\n{folder}: held-out episodes of train's final evaluation (python -m edrd_sb3.evaluate per snapshot)")
     print_table(scored, metric)
     if args.plot:
-        plot_scores(scored, metric, args.plot, os.path.relpath(folder))
+        cell = os.path.basename(os.path.dirname(os.path.dirname(folder)))  # the benchmark cell (or log folder)
+        plot_scores(scored, metric, args.plot, f"{cell}: {os.path.basename(folder)}")
 
 
 if __name__ == "__main__":
