@@ -110,18 +110,22 @@ def _mean(values: List[float]) -> str:
     return f"{np.mean(values):.3f}" if values else "–"
 
 
+def _std(values: List[float]) -> str:
+    return f"{np.std(values):.3f}" if values else "–"
+
+
 def print_parking(total: Dict[int, Dict[str, List[float]]], n_agents: int) -> None:
     """What the discriminator pays parked and walking agents, by how many stand parked on their goals."""
     if not total:
         return
     print(f"\nShares by parking (every step of every episode; uniform shares would pay each agent {1 / n_agents:.3f}):\n")
     print("| agents parked | agent-steps parked / walking | share: parked / walking | D: parked / walking "
-          "| walking agent's share of a positive team reward |")
+          "| walking agent's share of a positive team reward (mean ± std) |")
     print("|---|---|---|---|---|")
     for k in sorted(total):
         row = total[k]
         print(f"| {k} | {len(row['parked_share'])} / {len(row['walking_share'])} | {_mean(row['parked_share'])} / "
-              f"{_mean(row['walking_share'])} | {_mean(row['parked_d'])} / {_mean(row['walking_d'])} | {_mean(row['walking_gain_share'])} |")
+              f"{_mean(row['walking_share'])} | {_mean(row['parked_d'])} / {_mean(row['walking_d'])} | {_mean(row['walking_gain_share'])} ± {_std(row['walking_gain_share'])} |")
 
 
 def ending(env: LastMove, episode: Dict[str, Any], reward_model: Optional[Any], decomposition: Dict[str, Any]) -> Dict[str, object]:
