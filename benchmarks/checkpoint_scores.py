@@ -9,7 +9,7 @@ metric's mean with a 95 % bootstrap interval over episodes, the team return and 
 ``--plot`` draws the metric against timesteps. Works on a run that is still training (it scores the
 checkpoints saved so far).
 
-    python benchmarks/checkpoint_scores.py bench/formation_table3_park/formation-64-0.15-rmappo-edrd-s0
+    python benchmarks/checkpoint_scores.py bench/formation_table3_park/formation-64-0.15-rmappo-edrd-s0   # 100 held-out maps each
     python benchmarks/checkpoint_scores.py RUN --metric collision -n 50 --plot docs/img/run_checkpoints.png
 """
 
@@ -74,9 +74,9 @@ def score_run(folder: str, n_episodes: Optional[int], with_best: bool) -> List[T
     env, algo = str(args["env"]), str(args["algo"])
     paths = RunPaths(folder, env)
     exp_id = os.path.basename(folder).rsplit("_", 1)[-1]
-    base = ["--algo", algo, "--env", env, "-f", run_log_folder(paths), "--exp-id", exp_id]
-    if n_episodes is not None:
-        base += ["-n", str(n_episodes)]
+    if n_episodes is None:  # as many as the run's own final evaluation (train's default: 100)
+        n_episodes = int(args.get("final_eval_episodes") or 100)
+    base = ["--algo", algo, "--env", env, "-f", run_log_folder(paths), "--exp-id", exp_id, "-n", str(n_episodes)]
     scored = []
     for label, steps, flags in snapshots(paths, with_best):
         results = evaluate.main([*base, *flags], out=io.StringIO())
@@ -123,7 +123,7 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", help="a run folder (or a benchmark cell holding one)")
     parser.add_argument("-n", "--episodes", type=int, default=None,
-                        help="episodes per snapshot (default: evaluate's, 10; formation plays each held-out map once with -n 100)")
+                        help="episodes per snapshot (default: the run's final evaluation's, e.g. 100: each held-out formation map once)")
     parser.add_argument("--metric", default=None, help="default: success (formation), win_rate (SMAX), else team_return")
     parser.add_argument("--no-best", action="store_true", help="leave best_model.zip out")
     parser.add_argument("--plot", metavar="OUT.png", default=None, help="also draw the metric over timesteps")
