@@ -5,6 +5,7 @@ envs:
 - formation-32-0.15
 - formation-32-0.05
 - formation-64-0.15
+- formation-64-0.05
 exclude:
 - algo: recurrent_ppo
   reward: edrd

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.05
+executor: local
+final_mean_team_return: 126.11
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-64-0.05-rmappo-team-s0/rmappo/formation-64-0.05_1
+seed: 0
+status: done
+updated: '2026-12-21T15:06:48Z'
+variant: default
+variant_args: []
+wall_time_s: 4999.1
