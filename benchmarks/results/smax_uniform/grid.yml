@@ -10,6 +10,7 @@ rewards:
 - edrd
 seeds:
 - 0
+- 1
 train_args:
 - --verbose
 - '0'

@@ -1,0 +1,18 @@
+algo: mappo
+attempts: 1
+env: smax-3m
+executor: local
+final_mean_team_return: 1.625000064726919
+n_demos: null
+reward: uniform
+run_folder: /work/bench/smax_uniform/smax-3m-mappo-uniform-dropdead-s1/mappo/smax-3m_1
+seed: 1
+status: done
+updated: '2026-12-21T15:19:33Z'
+variant: dropdead
+variant_args:
+- -params
+- edrd.dead_shares:drop
+- -n
+- '3000000'
+wall_time_s: 1871.4
