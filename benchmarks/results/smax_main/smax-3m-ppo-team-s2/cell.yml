@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: smax-3m
+executor: local
+final_mean_team_return: 1.7187500896397978
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-3m-ppo-team-s2/ppo/smax-3m_1
+seed: 2
+status: done
+updated: '2026-12-21T15:59:49Z'
+variant: default
+variant_args: []
+wall_time_s: 3145.8
