@@ -68,8 +68,11 @@ def snapshots(paths: RunPaths, with_best: bool) -> List[Tuple[str, Optional[int]
     return found
 
 
-def score_run(folder: str, n_episodes: Optional[int], with_best: bool) -> List[Tuple[str, Optional[int], Dict[str, np.ndarray]]]:
-    """Each snapshot's per-episode results of ``evaluate`` (the run's own held-out episodes and env kwargs)."""
+def score_run(
+    folder: str, n_episodes: Optional[int], with_best: bool, metric: Optional[str]
+) -> Tuple[List[Tuple[str, Optional[int], Dict[str, np.ndarray]]], str]:
+    """Each snapshot's per-episode results of ``evaluate`` (the run's own held-out episodes and env kwargs), and the
+    metric to report (checked on the first snapshot, so a wrong ``metric`` fails before the rest are played)."""
     args = RunPaths(folder, "").read_args()
     env, algo = str(args["env"]), str(args["algo"])
     paths = RunPaths(folder, env)
@@ -80,9 +83,10 @@ def score_run(folder: str, n_episodes: Optional[int], with_best: bool) -> List[T
     scored = []
     for label, steps, flags in snapshots(paths, with_best):
         results = evaluate.main([*base, *flags], out=io.StringIO())
+        metric = pick_metric(results, metric)
         scored.append((label, steps, results))
         print(f"scored {label}", flush=True)
-    return scored
+    return scored, metric
 
 
 def print_table(scored: Sequence[Tuple[str, Optional[int], Dict[str, np.ndarray]]], metric: str) -> None:
@@ -129,8 +133,7 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     parser.add_argument("--plot", metavar="OUT.png", default=None, help="also draw the metric over timesteps")
     args = parser.parse_args(argv)
     folder = one_run_folder(args.run, holding="args.yml", hint="")
-    scored = score_run(folder, args.episodes, not args.no_best)
-    metric = pick_metric(scored[0][2], args.metric)
+    scored, metric = score_run(folder, args.episodes, not args.no_best, args.metric)
     print(f"\n{folder}: held-out episodes of train's final evaluation (python -m edrd_sb3.evaluate per snapshot)")
     print_table(scored, metric)
     if args.plot:

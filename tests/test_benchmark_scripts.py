@@ -89,6 +89,16 @@ def test_checkpoint_scores_scores_every_snapshot_on_the_held_out_maps(tmp_path):
         mean, low, high = (float(x) for x in re.findall(r"[0-9.]+", row[2]))
         assert 0 <= low <= mean <= high <= 1
     assert plot.stat().st_size > 0
+    # a metric the env does not report, and an archive (no models), end with a line that says what to do
+    bad = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "checkpoint_scores.py"), str(tmp_path), "-n", "1",
+                          "--no-best", "--metric", "win_rate"], env=ENV, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert bad.returncode != 0 and "--metric 'win_rate' is not among the evaluation's metrics" in bad.stderr and "success" in bad.stderr
+    from edrd_sb3.zoo.benchmark import archive_benchmark
+
+    archive_benchmark(str(tmp_path), str(tmp_path / "archive"))
+    bad = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "checkpoint_scores.py"), str(tmp_path / "archive")],
+                         env=ENV, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert bad.returncode != 0 and "`benchmark archive` keeps no models" in bad.stderr
 
 
 def test_formation_endings_splits_the_shares_between_parked_and_walking_agents(monkeypatch):
