@@ -76,6 +76,22 @@ def test_dropping_dead_shares_pays_the_living_no_more_when_a_teammate_dies(mode)
         assert (shares[~living] == 0).all()
 
 
+def test_logged_share_statistics_describe_the_split_among_the_living_when_dead_shares_drop():
+    """With ``drop`` the paid shares sum to n_alive / n; the logged entropy and share sum must still be D's
+    split among the living (sum 1), so runs with and without the drop log comparable statistics."""
+    stats = {}
+    for dead_shares in ("redistribute", "drop"):
+        venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
+        venv = EDRDRewardWrapper(venv, make_demos(), layout=layout, dead_shares=dead_shares)
+        venv.reset()
+        for _ in range(5):  # two of the three agents die on the way
+            venv.step(np.zeros(venv.num_envs, dtype=np.int64))
+        stats[dead_shares] = venv.reward_model.pop_share_statistics()
+    logged_sum = sum(stats["drop"][f"share/{i}"] for i in range(3))
+    assert logged_sum == pytest.approx(1.0)
+    assert stats["drop"] == pytest.approx(stats["redistribute"])
+
+
 def test_an_unknown_dead_shares_setting_names_the_valid_ones():
     venv, layout = make_vec_env(DyingTeamEnv, n_envs=1, seed=0)
     with pytest.raises(ValueError, match=r"dead_shares must be one of \('redistribute', 'drop'\), got 'dorp'"):

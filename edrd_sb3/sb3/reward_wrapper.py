@@ -292,8 +292,9 @@ class EDRDRewardWrapper(VecEnvWrapper):
             new_rewards = imitation_rewards(d, active, self.eps)
             shares = normalize_weights(np.ones_like(d), active)
         elif self.mode == "edrd":
-            shares = self._drop_dead(reward_shares(d, team_r, self.sign_aware, active, self.eps, self.uniform_mix), active)
-            self.reward_model.record_shares(shares)
+            split = reward_shares(d, team_r, self.sign_aware, active, self.eps, self.uniform_mix)
+            self.reward_model.record_shares(split)  # D's split among the living, before any drop
+            shares = self._drop_dead(split, active)
             new_rewards = rewards_from_shares(shares, d, team_r, self.bonus_coef, active, self.eps)
         else:  # team or uniform, with an imitation bonus on top
             shares = normalize_weights(np.ones_like(d), active)
