@@ -52,16 +52,19 @@ def pick_metric(results: Dict[str, np.ndarray], metric: Optional[str]) -> str:
     return next(name for name in METRIC_PREFERENCE if name in results)
 
 
-def snapshots(paths: RunPaths, with_best: bool) -> List[Tuple[str, Optional[int], List[str]]]:
-    """(label, timesteps or None, the ``evaluate`` flags that load it) of every checkpoint, then best, then final."""
-    found = []
-    for path in paths.checkpoints():
-        steps = int(CHECKPOINT_STEPS.search(path).group(1))
-        found.append((f"checkpoint {steps}", steps, ["--load-checkpoint", str(steps)]))
+def snapshots(paths: RunPaths, with_best: bool) -> List[Tuple[str, Optional[int], str, List[str]]]:
+    """(label, timesteps or None, run folder, the ``evaluate`` flags that load it) of every checkpoint, then best,
+    then final; a continued run's checkpoints come from every part of its history (:meth:`RunPaths.chain`),
+    a later part's where two saved the same timestep."""
+    by_steps = {}
+    for root in paths.chain():
+        for path in RunPaths(root, paths.env).checkpoints():
+            by_steps[int(CHECKPOINT_STEPS.search(path).group(1))] = root
+    found = [(f"checkpoint {steps}", steps, root, ["--load-checkpoint", str(steps)]) for steps, root in sorted(by_steps.items())]
     if with_best and os.path.isfile(paths.best_model):
-        found.append(("best_model.zip", None, ["--load-best"]))
+        found.append(("best_model.zip", None, paths.root, ["--load-best"]))
     if os.path.isfile(paths.final_model):
-        found.append(("final model", None, []))
+        found.append(("final model", None, paths.root, []))
     if not found:
         raise SystemExit(f"{paths.root} holds no checkpoints and no final model (`benchmark archive` keeps no models; "
                          "point this at the run's own folder, and train with --save-freq N for checkpoints).")
@@ -76,12 +79,12 @@ def score_run(
     args = RunPaths(folder, "").read_args()
     env, algo = str(args["env"]), str(args["algo"])
     paths = RunPaths(folder, env)
-    exp_id = os.path.basename(folder).rsplit("_", 1)[-1]
     if n_episodes is None:  # as many as the run's own final evaluation (train's default: 100)
         n_episodes = int(args.get("final_eval_episodes") or 100)
-    base = ["--algo", algo, "--env", env, "-f", run_log_folder(paths), "--exp-id", exp_id, "-n", str(n_episodes)]
     scored = []
-    for label, steps, flags in snapshots(paths, with_best):
+    for label, steps, root, flags in snapshots(paths, with_best):
+        exp_id = os.path.basename(root).rsplit("_", 1)[-1]
+        base = ["--algo", algo, "--env", env, "-f", run_log_folder(RunPaths(root, env)), "--exp-id", exp_id, "-n", str(n_episodes)]
         results = evaluate.main([*base, *flags], out=io.StringIO())
         metric = pick_metric(results, metric)
         scored.append((label, steps, results))

@@ -9,7 +9,9 @@ before, whether one of those chose to step off its goal in the colliding move (t
 distance to their goals then. It tells a team that crashes on the way from one that crashes on arrival
 (where ``park_on_goal:True``, an arrived agent stays put, would remove the crash). For an EDRD run it
 also scores the crashing step with the run's discriminator: the D of the agent that hit the border or
-an obstacle against its teammates', and the share of the collision step's team reward it was charged.
+an obstacle against its teammates', and the share of the collision step's team reward it was charged;
+and, per agent and kind of step (parked, toward or away from its goal, level, collision), what D's split
+paid against what uniform shares would have (``Pay by move``).
 
     python benchmarks/formation_endings.py bench/formation_uncertain_d/formation-32-0.15-rmappo-edrd-gp100_smooth25-s2
     python benchmarks/formation_endings.py RUN --pool train
@@ -106,6 +108,53 @@ def add_parking_shares(total: Dict[int, Dict[str, List[float]]], parked: np.ndar
             row["walking_gain_share"] += shares[t, ~parked[t]].tolist()
 
 
+MOVE_KINDS = ("parked", "toward", "away", "level", "collision")  # what an agent did on one step
+
+
+def move_kinds(env: LastMove, collided: bool) -> np.ndarray:
+    """``[T, n_agents]`` indices into :data:`MOVE_KINDS`: parked on its goal (with ``park_on_goal``), a step
+    that brought it closer to its goal (BFS distance), took it further, left the distance level (stood or
+    stepped sideways); every agent's last step of an episode that ended in a collision is ``collision``."""
+    base = env.unwrapped
+    before = [env.start, *env.trail[:-1]]
+    kinds = np.empty((len(env.trail), len(base.goals)), dtype=np.int64)
+    for t, (cells, after) in enumerate(zip(before, env.trail)):
+        for i, (cell, new) in enumerate(zip(cells, after)):
+            change = int(base.goal_distances[i][new]) - int(base.goal_distances[i][cell])
+            kinds[t, i] = MOVE_KINDS.index("toward" if change < 0 else "away" if change > 0 else "level")
+    kinds[parked_before(env) & bool(base.park_on_goal)] = MOVE_KINDS.index("parked")
+    if collided:
+        kinds[-1] = MOVE_KINDS.index("collision")
+    return kinds
+
+
+def add_move_pay(total: Dict[tuple, Dict[str, List[float]]], kinds: np.ndarray, shares: np.ndarray,
+                 scores: np.ndarray, team_rewards: np.ndarray) -> None:
+    """Add one episode to ``total[(agent, kind)]``: D, the share and the pay ``share * R`` of every step of that
+    kind, next to what uniform shares would pay (``R / n``), to see which moves the decomposition rewards."""
+    n_agents = kinds.shape[1]
+    for t, i in np.ndindex(*kinds.shape):
+        row = total.setdefault((i, MOVE_KINDS[kinds[t, i]]), {"d": [], "share": [], "pay": [], "uniform": []})
+        row["d"].append(float(scores[t, i]))
+        row["share"].append(float(shares[t, i]))
+        row["pay"].append(float(shares[t, i] * team_rewards[t]))
+        row["uniform"].append(float(team_rewards[t] / n_agents))
+
+
+def print_move_pay(total: Dict[tuple, Dict[str, List[float]]], n_episodes: int) -> None:
+    """Per agent and kind of step: how often, D, share and pay against uniform shares' pay, per step and per
+    episode (the sum over the episodes divided by their number: what that habit earns an agent in one episode)."""
+    if not total:
+        return
+    print(f"\nPay by move (share * R per step; uniform pays R / n; per episode: sum over the {n_episodes} episodes / {n_episodes}):\n")
+    print("| agent | move | agent-steps | D | share | pay per step: EDRD / uniform | pay per episode: EDRD / uniform |")
+    print("|---|---|---|---|---|---|---|")
+    for (i, kind) in sorted(total, key=lambda key: (key[0], MOVE_KINDS.index(key[1]))):
+        row = total[(i, kind)]
+        print(f"| {i} | {kind} | {len(row['d'])} | {_mean(row['d'])} | {_mean(row['share'])} | {_mean(row['pay'])} / "
+              f"{_mean(row['uniform'])} | {sum(row['pay']) / n_episodes:.2f} / {sum(row['uniform']) / n_episodes:.2f} |")
+
+
 def _mean(values: List[float]) -> str:
     return f"{np.mean(values):.3f}" if values else "–"
 
@@ -180,13 +229,18 @@ def main() -> None:
     decomposition = hp.split_edrd(paths.read_config())[0]
     endings: List[Dict[str, object]] = []
     parking: Dict[int, Dict[str, List[float]]] = {}
+    move_pay: Dict[tuple, Dict[str, List[float]]] = {}
     for k in range(n_maps):
         episode = run_episode(env, expert, seed + k, {"map_index": k % env.unwrapped.n_maps})
         endings.append(ending(env, episode, reward_model, decomposition))
-        if reward_model is not None and env.unwrapped.park_on_goal:
+        if reward_model is not None:
             shares, scores = episode_shares(reward_model, episode, bool(decomposition["sign_aware"]),
                                             float(decomposition["uniform_mix"]), env.observation_space(env.possible_agents[0]))
-            add_parking_shares(parking, parked_before(env), shares, scores, np.asarray(episode["team_rewards"]))
+            team_rewards = np.asarray(episode["team_rewards"])
+            if env.unwrapped.park_on_goal:
+                add_parking_shares(parking, parked_before(env), shares, scores, team_rewards)
+            kinds = move_kinds(env, collided=bool(env.unwrapped.episode_metrics()["collision"]))
+            add_move_pay(move_pay, kinds, shares, scores, team_rewards)
 
     print(f"{model_path}: {n_maps} episodes, map k of the {args.pool!r} pool in episode k, env kwargs {kwargs}")
     print(f"goals of agents 0..{len(env.possible_agents) - 1}: {env.unwrapped.goals.tolist()}\n")
@@ -208,6 +262,7 @@ def main() -> None:
         print(f"| {outcome} | {count} | {on_goal} | {left} | {dist} | {agents} | {d} | {share} |")
     print_stalls([e for e in endings if e["outcome"] == "time limit"])
     print_parking(parking, len(env.possible_agents))
+    print_move_pay(move_pay, n_maps)
 
 
 def print_stalls(stalled: List[Dict[str, object]]) -> None:

@@ -41,8 +41,11 @@ def window_means(columns: Dict[str, np.ndarray], keys: Sequence[str], every: flo
 
 
 def one_run_folder(path: str, holding: str = "progress.csv", hint: str = " (runs write progress.csv since 2026-12-21)") -> str:
-    """The one run folder at or below ``path`` with a file ``holding`` (finished or still training)."""
-    found = sorted(os.path.dirname(f) for f in glob.glob(os.path.join(path, "**", holding), recursive=True))
+    """The one run folder at or below ``path`` with a file ``holding`` (finished or still training); of a run
+    continued with ``train -i`` (a benchmark cell resumed after an interruption), the latest part."""
+    found = sorted(os.path.abspath(os.path.dirname(f)) for f in glob.glob(os.path.join(path, "**", holding), recursive=True))
+    earlier = {root for folder in found for root in RunPaths(folder, "").chain()[:-1]}
+    found = [folder for folder in found if folder not in earlier]
     if len(found) != 1:
         raise SystemExit(f"Expected one run folder with a {holding} under {path}, found {len(found)}: {found[:5]}; "
                          f"point this at one run folder or benchmark cell{hint}.")

@@ -55,12 +55,19 @@ def test_formation_endings_accounts_for_every_episode(tmp_path):
             d_crasher, d_others = (float(x) for x in row[7].split("/"))
             assert 0 <= d_crasher <= 1 and 0 <= d_others <= 1 and 0 <= float(row[8]) <= 1
     # every agent-step is counted once, parked or walking: k parked agents and 3 - k walking ones per step
-    parking = [line.split("|") for line in out.split("Shares by parking")[1].splitlines() if re.match(r"\| \d \|", line)]
+    parking_section, pay_section = out.split("Shares by parking")[1].split("Pay by move")
+    parking = [line.split("|") for line in parking_section.splitlines() if re.match(r"\| \d \|", line)]
     assert parking
     for row in parking:
         k = int(row[1])
         n_parked, n_walking = (int(x) for x in row[2].split("/"))
         assert n_parked * (3 - k) == n_walking * k and n_parked + n_walking > 0
+    # and once in the pay-by-move table: each agent has as many steps there as the team played
+    steps = {}
+    for row in (line.split("|") for line in pay_section.splitlines() if re.match(r"\| \d \| \w+ \|", line)):
+        steps[int(row[1])] = steps.get(int(row[1]), 0) + int(row[3])
+    assert sorted(steps) == [0, 1, 2] and len(set(steps.values())) == 1
+    assert steps[0] == sum(n_parked + n_walking for row in parking for n_parked, n_walking in [map(int, row[2].split("/"))]) // 3
     # an archive keeps no models: the script says where to point it instead of failing on a missing file
     from edrd_sb3.zoo.benchmark import archive_benchmark
 
@@ -138,6 +145,69 @@ def test_formation_endings_says_where_a_team_that_ran_out_of_time_stalled(monkey
     np.testing.assert_allclose(out["tail_on_goal"], [1.0, 0.0, 5 / 6])  # an agent at its goal at the end may have just come
     env.reset(seed=0)
     assert env.trail == []  # a new episode starts a new trail
+
+
+def test_formation_endings_tells_steps_toward_the_goal_from_steps_away_and_pays_each_kind(monkeypatch):
+    monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
+    from formation_endings import MOVE_KINDS, LastMove, add_move_pay, move_kinds
+
+    from edrd_sb3.envs.formation import FormationEnv
+
+    stay, up, down, left, right = range(5)
+    env = LastMove(FormationEnv(maps=[np.zeros((5, 5), dtype=bool)], starts=[(0, 0), (0, 4), (4, 4)],
+                                goals=[(0, 0), (2, 4), (4, 2)], max_steps=4))
+    env.reset(seed=0)
+    # agent 0 is parked on its goal, agent 1 steps down and up, agent 2 walks left twice, then is parked
+    for moves in [(stay, down, left), (stay, up, left), (stay, down, right), (stay, up, stay)]:
+        env.step(dict(zip(env.possible_agents, moves)))
+    kinds = [[MOVE_KINDS[k] for k in row] for row in move_kinds(env, collided=False).T]
+    assert kinds[0] == ["parked"] * 4
+    assert kinds[1] == ["toward", "away", "toward", "away"]
+    assert kinds[2] == ["toward", "toward", "parked", "parked"]  # park_on_goal held it against its "right"
+    assert move_kinds(env, collided=True)[-1].tolist() == [MOVE_KINDS.index("collision")] * 3
+
+    total = {}
+    shares = np.array([[0.2, 0.3, 0.5], [0.6, 0.3, 0.1], [0.45, 0.45, 0.1], [0.5, 0.25, 0.25]])
+    scores = np.full((4, 3), 0.5)
+    add_move_pay(total, move_kinds(env, collided=False), shares, scores, np.array([1.0, -1.0, 2.0, -3.0]))
+    np.testing.assert_allclose(total[(1, "toward")]["pay"], [0.3, 0.9])  # share * R of steps 0 and 2
+    np.testing.assert_allclose(total[(1, "away")]["pay"], [-0.3, -0.75])
+    np.testing.assert_allclose(total[(1, "away")]["uniform"], [-1 / 3, -1.0])  # R / n
+    assert len(total[(0, "parked")]["d"]) == 4 and (2, "level") not in total
+
+
+def test_checkpoint_scores_and_progress_table_read_a_resumed_run_as_one(tmp_path, monkeypatch):
+    """A benchmark cell stopped and resumed holds two run folders (``train -i`` starts ``_2``): both scripts take
+    the cell and read its whole history, the first part's checkpoints included."""
+    from edrd_sb3 import train
+    from edrd_sb3.zoo import experiment
+    from edrd_sb3.zoo.snapshots import StopOnRequestCallback
+
+    class StopAfterThreeRollouts(StopOnRequestCallback):
+        def _on_step(self) -> bool:
+            if self.num_timesteps >= 3 * 192 + 10:
+                raise KeyboardInterrupt
+            return super()._on_step()
+
+    common = ["--verbose", "0", "--eval-freq", "0", "--final-eval-episodes", "0", "--save-freq", "192"]
+    with monkeypatch.context() as patch:
+        patch.setattr(experiment, "StopOnRequestCallback", StopAfterThreeRollouts)
+        first = train.main(["--algo", "ppo", "--env", "spread", "--reward", "edrd", "-n", str(5 * 192), "-f", str(tmp_path),
+                            *common, "-params", "n_envs:2", "n_steps:32", "batch_size:96", "n_epochs:1", "n_demos:50"])
+    assert first["interrupted"]
+    second = train.main(["-i", first["run_folder"], "-f", str(tmp_path), *common])
+    assert second["num_timesteps"] == 5 * 192
+
+    from edrd_sb3.zoo.runs import RunPaths
+
+    assert RunPaths(second["run_folder"], "spread").chain() == [first["run_folder"], second["run_folder"]]
+    out = run_script("checkpoint_scores.py", str(tmp_path), "-n", "1", "--no-best")
+    assert second["run_folder"] in out
+    steps = [int(m) for m in re.findall(r"\| checkpoint (\d+) \|", out)]
+    assert steps == sorted(steps) and steps[0] == 192 and steps[-1] >= 4 * 192  # both parts' checkpoints
+    assert "| final model |" in out
+    out = run_script("progress_table.py", str(tmp_path), "--every", "192")
+    assert second["run_folder"] in out and len(re.findall(r"^\| [0-9.]+M \|", out, flags=re.M)) == 5
 
 
 def test_share_returns_names_how_formation_and_smax_episodes_end(monkeypatch):

@@ -110,6 +110,16 @@ class RunPaths:
         """The command-line arguments in :attr:`args` (empty when missing)."""
         return read_run_yaml(self.args)
 
+    def chain(self) -> List[str]:
+        """The run folders of this run's history, oldest first: the runs it continues (``train -i``, ``continues_run``
+        in :attr:`args`) that still exist, then this one."""
+        roots = [os.path.abspath(self.root)]
+        parent = self.read_args().get("continues_run")
+        while parent is not None and os.path.isdir(str(parent)) and os.path.abspath(str(parent)) not in roots:
+            roots.insert(0, os.path.abspath(str(parent)))
+            parent = RunPaths(str(parent), "").read_args().get("continues_run")
+        return roots
+
     @property
     def command(self) -> str:
         return os.path.join(self.root, "command.txt")
