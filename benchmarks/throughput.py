@@ -8,6 +8,7 @@
     python benchmarks/throughput.py --algo rmappo --chunk-length 16 --env formation-32-0.15 --n-envs 32 --n-steps 48 --n-demos 64
     python benchmarks/throughput.py --stock-mpe2 --env spread   # mpe2's own parallel_env vs MPEParallelEnv
     python benchmarks/throughput.py --stock-padding --env communication   # SuperSuit's padding vs PadSpaces
+    python benchmarks/throughput.py --algo rmappo --lstm-loop --env formation-64-0.15 --n-envs 32 --n-steps 96 --n-demos 128
 
 Both models see the same VecEnv chain (make_vec_env -> EDRDRewardWrapper -> algo); the baseline
 uses ``mode="team"`` (the wrapper passes rewards through, the callback trains nothing). With
@@ -18,7 +19,9 @@ sb3-contrib's sequences (whole episodes) and on sequences of K steps (zoo key ``
 edrd_sb3/sb3/recurrent.py). With ``--stock-mpe2`` the two models are the same algorithm and mode, on
 mpe2's own ``parallel_env`` (PettingZoo's AEC-to-parallel conversion) and on the registered env
 (:class:`edrd_sb3.envs.mpe.MPEParallelEnv`); with ``--stock-padding`` a heterogeneous env padded by
-SuperSuit's ``pad_observations_v0`` / ``pad_action_space_v0`` and by :class:`edrd_sb3.envs.padding.PadSpaces`. Chunks of
+SuperSuit's ``pad_observations_v0`` / ``pad_action_space_v0`` and by :class:`edrd_sb3.envs.padding.PadSpaces`; with
+``--lstm-loop`` rmappo training on whole rollout rows with sb3-contrib's step-by-step LSTM pass and with one LSTM call
+over the rows cut at their episode starts (:class:`edrd_sb3.sb3.recurrent.SegmentedSequencesMixin`). Chunks of
 ``--chunk`` timesteps alternate between the two models so machine noise hits both alike; the
 ratio of median steps/s is what to read (absolute numbers drift on shared machines).
 
@@ -33,6 +36,7 @@ import time
 import numpy as np
 import torch as th
 from sb3_contrib import RecurrentPPO
+from sb3_contrib.common.recurrent.policies import RecurrentActorCriticPolicy
 from stable_baselines3 import PPO
 
 from edrd_sb3 import CentralStateVecEnv, EDRDCallback, EDRDRewardWrapper, collect_demonstrations, make_vec_env
@@ -42,7 +46,8 @@ from edrd_sb3.sb3.recurrent import chunk_training_sequences
 IPPO_OF = {"mappo": "ppo", "rmappo": "recurrent_ppo"}
 
 
-def build(env: str, mode: str, algo: str, n_envs: int, n_steps: int, demos, seed: int, chunk_length: int = 0):
+def build(env: str, mode: str, algo: str, n_envs: int, n_steps: int, demos, seed: int, chunk_length: int = 0,
+          lstm_loop: bool = False):
     central = algo in IPPO_OF
     venv, _ = make_vec_env(env, n_envs=n_envs, seed=seed, state_info=central)
     venv = EDRDRewardWrapper(venv, demos, mode=mode)
@@ -58,6 +63,8 @@ def build(env: str, mode: str, algo: str, n_envs: int, n_steps: int, demos, seed
         )
     if chunk_length:
         chunk_training_sequences(model, chunk_length)
+    if lstm_loop:  # sb3-contrib's training pass: one LSTM call per step wherever an episode starts inside a sequence
+        model.policy._process_sequence = RecurrentActorCriticPolicy._process_sequence
     return model, EDRDCallback()
 
 
@@ -100,11 +107,18 @@ def main() -> None:
     parser.add_argument("--chunk-length", type=int, default=0, help="recurrent algos: whole-episode vs K-step sequences")
     parser.add_argument("--stock-mpe2", action="store_true", help="MPE envs: mpe2's own parallel_env vs MPEParallelEnv")
     parser.add_argument("--stock-padding", action="store_true", help="heterogeneous envs: SuperSuit's padding vs PadSpaces")
+    parser.add_argument("--lstm-loop", action="store_true",
+                        help="rmappo: sb3-contrib's step-by-step LSTM training pass vs one call (SegmentedSequencesMixin), whole rollout rows")
     args = parser.parse_args()
     th.set_num_threads(args.threads)
 
     demos = collect_demonstrations(args.env, args.n_demos, seed=args.seed, progress=False)
-    if args.chunk_length:
+    if args.lstm_loop:
+        if args.algo != "rmappo":
+            parser.error("--lstm-loop compares two training passes of rmappo's policy: use --algo rmappo")
+        arms = {"lstm-loop": (args.env, args.mode, args.algo, args.n_steps, True),
+                "one-call": (args.env, args.mode, args.algo, args.n_steps, False)}
+    elif args.chunk_length:
         if args.algo not in ("recurrent_ppo", "rmappo"):
             parser.error("--chunk-length needs a recurrent algo (recurrent_ppo or rmappo)")
         arms = {"episodes": (args.env, args.mode, args.algo, 0),
@@ -118,8 +132,8 @@ def main() -> None:
     else:
         arms = {mode: (args.env, mode, args.algo, 0) for mode in ("team", "edrd")}
     models = {
-        name: build(env, mode, algo, args.n_envs, args.n_steps, demos, args.seed, chunk)
-        for name, (env, mode, algo, chunk) in arms.items()
+        name: build(env, mode, algo, args.n_envs, args.n_steps, demos, args.seed, *rest)
+        for name, (env, mode, algo, *rest) in arms.items()
     }
     slots = next(iter(models.values()))[0].get_env().num_envs
     chunk = args.rollouts_per_chunk * args.n_steps * slots

@@ -33,7 +33,7 @@ def test_mappo_entries_differ_from_ppo_only_in_the_critic():
 def test_recurrent_defaults_follow_the_paper_appendix():
     params = hp.load_hyperparams("ppo_lstm", "spread")  # alias
     assert params["policy_kwargs"]["lstm_hidden_size"] == 64
-    assert params["policy"] == "MlpLstmPolicy"
+    assert params["policy"] == "MaskedMlpLstmPolicy"  # sb3-contrib's, masking and training in one LSTM call per pass
 
 
 def test_unknown_algo_and_key_errors_say_what_is_valid():

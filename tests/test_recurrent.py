@@ -93,3 +93,91 @@ def test_whole_rollout_rows_give_the_episodes_gradients_and_short_chunks_truncat
     scale = episodes.abs().max()
     assert (first_minibatch_gradient(64) - episodes).abs().max() < 1e-5 * scale
     assert (first_minibatch_gradient(8) - episodes).abs().max() > 1e-3 * scale
+
+
+def loop_outputs(features, states, starts, lstm):
+    from sb3_contrib.common.recurrent.policies import RecurrentActorCriticPolicy
+
+    return RecurrentActorCriticPolicy._process_sequence(features, states, starts, lstm)[0]
+
+
+@pytest.mark.parametrize("n_layers", [1, 2])
+def test_one_lstm_call_over_the_segments_gives_sb3_contribs_outputs_and_gradients(n_layers):
+    from edrd_sb3.sb3.recurrent import segmented_lstm_outputs
+
+    th.manual_seed(0)
+    n_seq, seq_len, size, hidden = 5, 12, 7, 6
+    lstm = th.nn.LSTM(size, hidden, num_layers=n_layers)
+    starts = th.zeros(n_seq, seq_len)
+    starts[0, 0] = starts[1, 4] = starts[1, 9] = starts[3, 0] = starts[3, 1] = starts[4, 11] = 1  # first, middle, last steps
+    states = (th.randn(n_layers, n_seq, hidden), th.randn(n_layers, n_seq, hidden))
+    results = []
+    for run in (loop_outputs, segmented_lstm_outputs):
+        features = th.randn(n_seq * seq_len, size, generator=th.Generator().manual_seed(1), requires_grad=True)
+        lstm.zero_grad()
+        outputs = run(features, states, starts.flatten(), lstm)
+        (outputs * th.arange(outputs.numel()).reshape(outputs.shape).sin()).sum().backward()
+        results.append((outputs.detach(), features.grad, [p.grad.clone() for p in lstm.parameters()]))
+    (loop, loop_grad, loop_params), (one_call, grad, params) = results
+    assert one_call.shape == loop.shape == (n_seq * seq_len, hidden)
+    th.testing.assert_close(one_call, loop, atol=1e-6, rtol=1e-5)
+    th.testing.assert_close(grad, loop_grad, atol=1e-6, rtol=1e-5)
+    for p, q in zip(params, loop_params):
+        th.testing.assert_close(p, q, atol=1e-6, rtol=1e-5)
+
+
+def test_many_short_episodes_fall_back_to_the_step_by_step_loop():
+    from edrd_sb3.sb3.recurrent import segmented_lstm_outputs
+
+    lstm = th.nn.LSTM(3, 4)
+    states = (th.zeros(1, 2, 4), th.zeros(1, 2, 4))
+    starts = th.zeros(2, 10)
+    starts[0, ::2] = 1  # five pieces of 2 steps beside a piece of 10: 6 x 10 padded steps for 20
+    assert segmented_lstm_outputs(th.randn(20, 3), states, starts.flatten(), lstm) is None
+    assert segmented_lstm_outputs(th.randn(20, 3), states, starts.flatten(), lstm, max_growth=3.0) is not None
+
+
+def masked_rollout(chunk_length, one_call):
+    """``fresh_rollout`` with edrd_sb3's recurrent policy; ``one_call=False`` makes it train as sb3-contrib's does."""
+    from edrd_sb3.sb3 import recurrent
+    from edrd_sb3.sb3.action_mask import MaskedRecurrentActorCriticPolicy
+
+    model = RecurrentPPO(MaskedRecurrentActorCriticPolicy, make_gym_vec_env("CartPole-v1", n_envs=4, seed=0), n_steps=64,
+                         batch_size=64, policy_kwargs=dict(lstm_hidden_size=16, net_arch=[16]), seed=0, device="cpu")
+    chunk_training_sequences(model, chunk_length)
+    model.train = lambda: None
+    model.learn(64 * 4)
+    if not one_call:
+        model.policy._process_sequence = lambda *args: recurrent.RecurrentActorCriticPolicy._process_sequence(*args)
+    return model
+
+
+def test_edrd_recurrent_policies_train_on_the_same_gradients_as_sb3_contrib_in_fewer_lstm_calls(monkeypatch):
+    from edrd_sb3.sb3 import recurrent
+
+    calls = {"one_call": 0}
+    original = recurrent.segmented_lstm_outputs
+
+    def counted(*args, **kwargs):
+        out = original(*args, **kwargs)
+        calls["one_call"] += out is not None
+        return out
+
+    monkeypatch.setattr(recurrent, "segmented_lstm_outputs", counted)
+    gradients = {}
+    for one_call in (True, False):
+        model = masked_rollout(64, one_call)
+        assert max(error for error, _, _ in recompute(model)) < 1e-5  # the rollout's own values and log-probs
+        np.random.seed(0)
+        data = next(iter(model.rollout_buffer.get(64)))
+        values, log_prob, _ = model.policy.evaluate_actions(data.observations, data.actions.flatten(), data.lstm_states,
+                                                            data.episode_starts)
+        mask = data.mask > 1e-8
+        loss = (log_prob[mask] * data.advantages[mask]).mean() + (values.flatten()[mask] - data.returns[mask]).pow(2).mean()
+        model.policy.zero_grad()
+        loss.backward()
+        gradients[one_call] = th.cat([p.grad.flatten() for p in model.policy.parameters() if p.grad is not None])
+        if one_call:
+            assert calls["one_call"] > 0  # whole rollout rows hold episode starts: the one-call layout ran
+    scale = gradients[False].abs().max()
+    assert (gradients[True] - gradients[False]).abs().max() < 1e-5 * scale

@@ -2,7 +2,7 @@
 # is one recurrent layer of 64 units between 64-unit fc layers; sb3-contrib only has LSTMs, so
 # lstm_hidden_size is 64. Slower than PPO on CPU (measured: docs/results.md#throughput).
 default:
-  policy: MlpLstmPolicy
+  policy: MaskedMlpLstmPolicy   # sb3-contrib's MlpLstmPolicy + action masks + one LSTM call per training pass (same gradients, sb3/recurrent.py)
   chunk_length: rollout    # whole rollout rows, not padded episodes: same gradients (docs/results.md#recurrent-training-sequences)
   n_envs: 16
   n_timesteps: 1000000

@@ -22,6 +22,7 @@ from stable_baselines3.common.type_aliases import Schedule
 from stable_baselines3.common.vec_env import VecNormalize
 
 from edrd_sb3.envs.action_mask import mask_slice
+from edrd_sb3.sb3.recurrent import SegmentedSequencesMixin
 
 MASKED_LOGIT = -1e8
 
@@ -104,7 +105,7 @@ class MaskedActorCriticPolicy(ActionMaskMixin, ActorCriticPolicy):
     """SB3's ``ActorCriticPolicy`` (``"MlpPolicy"``) that masks illegal actions (PPO, A2C)."""
 
 
-class MaskedRecurrentActorCriticPolicy(ActionMaskMixin, RecurrentActorCriticPolicy):
+class MaskedRecurrentActorCriticPolicy(ActionMaskMixin, SegmentedSequencesMixin, RecurrentActorCriticPolicy):
     """
     sb3-contrib's ``RecurrentActorCriticPolicy`` (``"MlpLstmPolicy"``) that masks illegal actions
     (RecurrentPPO). Takes the arguments of ``RecurrentActorCriticPolicy``.

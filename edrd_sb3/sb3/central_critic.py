@@ -21,6 +21,7 @@ from torch import nn
 
 from edrd_sb3.sb3.action_mask import ActionMaskMixin
 from edrd_sb3.sb3.central_state import CentralStateBox
+from edrd_sb3.sb3.recurrent import SegmentedSequencesMixin
 
 
 class SliceExtractor(BaseFeaturesExtractor):
@@ -128,7 +129,7 @@ class CentralCriticPolicy(ActionMaskMixin, _CentralCriticMixin, ActorCriticPolic
         )
 
 
-class RecurrentCentralCriticPolicy(ActionMaskMixin, _CentralCriticMixin, RecurrentActorCriticPolicy):
+class RecurrentCentralCriticPolicy(ActionMaskMixin, _CentralCriticMixin, SegmentedSequencesMixin, RecurrentActorCriticPolicy):
     """
     sb3-contrib's ``RecurrentActorCriticPolicy`` with a centralised critic: the actor LSTM reads the
     local observation, the critic's own LSTM the global state and the agent index (for

@@ -1,5 +1,5 @@
 """The one module that touches private attributes of SuperSuit, Stable-Baselines3 and sb3-contrib
-(and the one list of them: sb3/recurrent.py's buffer override is checked here too).
+(and the one list of them: sb3/recurrent.py's buffer and policy overrides are checked here too).
 
 Everything else in edrd_sb3 uses these named functions, so a dependency that changes shape breaks
 here, with a :class:`DependencyInternalsError` naming the installed versions and the missing
@@ -29,6 +29,9 @@ EXPECTED_INTERNALS: Tuple[Tuple[str, str, str, Tuple[str, ...]], ...] = (
         "__init__",
         ("lstm_hidden_state_shape", "lstm_critic", "critic"),
     ),
+    # sb3/recurrent.py overrides _process_sequence where evaluate_actions calls it (one LSTM call per training pass)
+    ("sb3_contrib.common.recurrent.policies", "RecurrentActorCriticPolicy", "evaluate_actions", ("_process_sequence", "lstm_actor", "lstm_critic")),
+    ("sb3_contrib.common.recurrent.policies", "RecurrentActorCriticPolicy", "_process_sequence", ("input_size", "swapaxes")),
     # sb3/recurrent.py overrides _get_samples (fixed-length training sequences) and reads these
     ("sb3_contrib.common.recurrent.buffers", "RecurrentRolloutBuffer", "_get_samples", ("create_sequencers", "pad_and_flatten", "episode_starts")),
     ("sb3_contrib.common.recurrent.buffers", "RecurrentDictRolloutBuffer", "_get_samples", ("create_sequencers", "pad_and_flatten", "episode_starts")),

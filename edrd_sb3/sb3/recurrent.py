@@ -6,12 +6,22 @@ all sequences of a minibatch to the longest one. Where episodes are short and of
 steps per real one measured on formation-32-0.15. :class:`ChunkedSequencesMixin` cuts sequences every
 ``chunk_length`` steps instead, with the episode starts inside them (the policy resets its LSTM
 states there, as sb3-contrib's policies already do for any start inside a sequence).
+
+sb3-contrib's policies then run their LSTMs one step at a time over any sequence with an episode start inside;
+:class:`SegmentedSequencesMixin` runs the training pass in one LSTM call instead, with the same outputs.
 """
 
-from typing import Any
+from typing import Any, Optional, Tuple
 
 import numpy as np
+import torch as th
 from sb3_contrib.common.recurrent.buffers import RecurrentDictRolloutBuffer, RecurrentRolloutBuffer
+from sb3_contrib.common.recurrent.policies import RecurrentActorCriticPolicy
+from torch import nn
+
+# the one-call layout runs (segments x longest segment) LSTM steps; past this many times the sequences' own
+# steps (many short episodes) sb3-contrib's step-by-step loop is the cheaper of the two
+MAX_SEGMENT_GROWTH = 2.0
 
 
 class ChunkedSequencesMixin:
@@ -77,3 +87,72 @@ def chunk_training_sequences(model: Any, chunk_length: int) -> None:
         )
         model.rollout_buffer = buffer
     buffer.chunk_length = int(chunk_length)
+
+
+def segmented_lstm_outputs(
+    features: th.Tensor,
+    lstm_states: Tuple[th.Tensor, th.Tensor],
+    episode_starts: th.Tensor,
+    lstm: nn.LSTM,
+    max_growth: float = MAX_SEGMENT_GROWTH,
+) -> Optional[th.Tensor]:
+    """
+    The outputs of sb3-contrib's ``_process_sequence`` (an LSTM over ``n_seq`` sequences whose states reset to
+    zero at every episode start) in one LSTM call: each sequence is cut at its episode starts, the pieces run
+    side by side, each padded at its end to the longest (padding after a piece cannot change its outputs), and
+    the outputs are gathered back in sequence order. ``None`` when that layout would run more than
+    ``max_growth`` times the sequences' own steps (then loop step by step as sb3-contrib does).
+
+    :param features: ``(n_seq * seq_len, input_size)``, sequence-major as sb3-contrib's buffers give them
+    :param lstm_states: hidden and cell states at the sequences' first steps, each ``(n_layers, n_seq, hidden)``
+    :param episode_starts: ``(n_seq * seq_len,)``, 1 where the states reset before the step
+    :return: ``(n_seq * seq_len, hidden)``; the final states are not computed (the training pass drops them)
+    """
+    n_seq = lstm_states[0].shape[1]
+    n_steps = features.shape[0]
+    seq_len = n_steps // n_seq
+    starts = episode_starts.reshape(-1) > 0.5
+    piece_begins = starts.clone()
+    piece_begins[::seq_len] = True  # every sequence begins a piece
+    piece_of_step = th.cumsum(piece_begins.long(), 0) - 1
+    begin = th.nonzero(piece_begins).squeeze(1)
+    n_pieces = len(begin)
+    position = th.arange(n_steps, device=features.device) - begin[piece_of_step]
+    longest = int(position.max()) + 1
+    if n_pieces * longest > max_growth * n_steps:
+        return None
+    padded = features.new_zeros((longest, n_pieces, lstm.input_size))
+    padded[position, piece_of_step] = features
+    # a piece that begins a sequence without an episode start carries the sequence's states; any other starts at zero
+    carry = (~starts[begin]).to(features.dtype).view(1, n_pieces, 1)
+    sequence = begin // seq_len
+    outputs, _ = lstm(padded, (lstm_states[0][:, sequence] * carry, lstm_states[1][:, sequence] * carry))
+    return outputs[position, piece_of_step]
+
+
+class SegmentedSequencesMixin:
+    """
+    Policy mixin for sb3-contrib's recurrent policies: in ``evaluate_actions`` (PPO's training pass over a
+    minibatch of sequences) each LSTM runs once over the sequences cut at their episode starts
+    (:func:`segmented_lstm_outputs`) instead of one step at a time, which is what sb3-contrib does whenever an
+    episode starts inside a sequence (whole rollout rows, ``chunk_length``). Same outputs and gradients;
+    collecting rollouts and predicting (one step per call) are unchanged.
+    """
+
+    _training_pass = False
+
+    def evaluate_actions(self, *args: Any, **kwargs: Any) -> Any:
+        self._training_pass = True
+        try:
+            return super().evaluate_actions(*args, **kwargs)  # type: ignore[misc]
+        finally:
+            self._training_pass = False
+
+    def _process_sequence(
+        self, features: th.Tensor, lstm_states: Tuple[th.Tensor, th.Tensor], episode_starts: th.Tensor, lstm: nn.LSTM
+    ) -> Tuple[th.Tensor, Any]:
+        if self._training_pass and bool((episode_starts != 0).any()):
+            outputs = segmented_lstm_outputs(features, lstm_states, episode_starts, lstm)
+            if outputs is not None:
+                return outputs, None  # evaluate_actions drops the final states
+        return RecurrentActorCriticPolicy._process_sequence(features, lstm_states, episode_starts, lstm)
