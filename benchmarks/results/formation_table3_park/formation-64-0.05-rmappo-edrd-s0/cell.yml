@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 2
+env: formation-64-0.05
+executor: local
+final_mean_team_return: 113.54
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3_park/formation-64-0.05-rmappo-edrd-s0/rmappo/formation-64-0.05_2
+seed: 0
+status: done
+updated: '2026-12-21T17:02:37Z'
+variant: default
+variant_args: []
+wall_time_s: 4543.9
