@@ -2,6 +2,7 @@ algos:
 - rmappo
 envs:
 - formation-32-0.05
+- formation-64-0.15
 exclude:
 - algo: recurrent_ppo
   reward: edrd
@@ -107,8 +108,10 @@ reference:
 rewards:
 - edrd
 - team
+- uniform
 seeds:
 - 2
+- 0
 train_args:
 - --verbose
 - '0'

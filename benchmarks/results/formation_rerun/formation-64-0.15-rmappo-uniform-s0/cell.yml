@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 92.84333333333333
+n_demos: null
+reward: uniform
+run_folder: /work/bench/formation_collapse/formation-64-0.15-rmappo-uniform-s0/rmappo/formation-64-0.15_1
+seed: 0
+status: done
+updated: '2026-12-21T18:04:40Z'
+variant: default
+variant_args: []
+wall_time_s: 3661.6
