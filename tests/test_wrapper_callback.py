@@ -196,6 +196,28 @@ def test_share_statistics_say_who_is_paid_and_the_least_paid_living_agent(team_e
     assert reward_model.pop_share_statistics() == {}  # reset: the next rollout starts afresh
 
 
+def test_train_until_freezes_the_discriminator_and_keeps_logging_the_shares(team_env_factory):
+    def discriminator_after(train_until, rollouts):
+        venv = edrd_env(team_env_factory)
+        model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, seed=0)  # 12 slots: 96 timesteps per rollout
+        callback = EDRDCallback(n_updates=2, batch_size=16, train_until=train_until)
+        states = [{k: v.clone() for k, v in venv.reward_model.discriminators.networks.state_dict().items()}]
+        for _ in range(rollouts):
+            model.learn(96, callback=callback, reset_num_timesteps=False)
+            states.append({k: v.clone() for k, v in venv.reward_model.discriminators.networks.state_dict().items()})
+        return states, callback
+
+    frozen, callback = discriminator_after(train_until=192, rollouts=4)
+    assert callback.frozen and "share_entropy" in callback.last_metrics and "loss" not in callback.last_metrics
+    assert not all(th.equal(frozen[0][k], frozen[1][k]) for k in frozen[0])  # trained after the first rollout (96)
+    assert all(th.equal(frozen[1][k], frozen[4][k]) for k in frozen[1])  # and never from 192 timesteps on
+    assert len(callback.reward_model.pairs) == 0  # the frozen rollouts' pairs are not kept
+    trained, _ = discriminator_after(train_until=None, rollouts=4)
+    assert not all(th.equal(trained[1][k], trained[4][k]) for k in trained[1])
+    with pytest.raises(ValueError, match="train_until must be a number of timesteps"):
+        EDRDCallback(train_until=-1)
+
+
 def test_works_below_vecnormalize(team_env_factory):
     venv = VecNormalize(edrd_env(team_env_factory))
     model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, seed=0)

@@ -22,6 +22,8 @@ class EDRDCallback(BaseCallback):
     :param batch_size: agent pairs and expert pairs per step (each)
     :param learning_rate: discriminator learning rate (``None``: keep the reward model's own)
     :param train_every: train every that many rollouts (pairs accumulate in between)
+    :param train_until: stop training the discriminators once the model has this many timesteps (``None``:
+        never); from then on D, and so how the shares respond to the policy, stays as it was
     :param save_path: where to save the reward model at the end of training (``None``: don't)
     :param verbose: 1 to print a line per training round
     """
@@ -32,16 +34,20 @@ class EDRDCallback(BaseCallback):
         batch_size: int = 256,
         learning_rate: Optional[float] = None,
         train_every: int = 1,
+        train_until: Optional[int] = None,
         save_path: Optional[str] = None,
         verbose: int = 0,
     ):
         super().__init__(verbose)
         if n_updates < 0 or batch_size < 1 or train_every < 1:
             raise ValueError("n_updates must be >= 0, batch_size >= 1 and train_every >= 1.")
+        if train_until is not None and (isinstance(train_until, bool) or not isinstance(train_until, int) or train_until < 0):
+            raise ValueError(f"train_until must be a number of timesteps >= 0 or None (never stop), got {train_until!r}.")
         self.n_updates = n_updates
         self.batch_size = batch_size
         self.learning_rate = learning_rate
         self.train_every = train_every
+        self.train_until = train_until
         self.save_path = save_path
         self.reward_model: Optional[EDRDRewardModel] = None
         self.n_rollouts = 0
@@ -58,6 +64,11 @@ class EDRDCallback(BaseCallback):
         if self.reward_model is not None and self.learning_rate is not None:
             self.reward_model.set_learning_rate(self.learning_rate)
 
+    @property
+    def frozen(self) -> bool:
+        """The discriminators no longer train (``train_until`` reached)."""
+        return self.train_until is not None and self.num_timesteps >= self.train_until
+
     def _on_step(self) -> bool:
         return True
 
@@ -65,7 +76,11 @@ class EDRDCallback(BaseCallback):
         self.n_rollouts += 1
         if self.reward_model is None or self.n_rollouts % self.train_every:
             return
-        metrics = self.reward_model.train(self.n_updates, self.batch_size)
+        if self.frozen:
+            self.reward_model.pairs.clear()  # nothing trains on them any more
+            metrics = {}
+        else:
+            metrics = self.reward_model.train(self.n_updates, self.batch_size)
         metrics.update(self.reward_model.pop_share_statistics())
         for key, value in metrics.items():
             self.logger.record(f"edrd/{key}", value)
