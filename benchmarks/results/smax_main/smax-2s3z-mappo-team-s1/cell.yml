@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-2s3z
+executor: local
+final_mean_team_return: 2.000000022173481
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-2s3z-mappo-team-s1/mappo/smax-2s3z_1
+seed: 1
+status: done
+updated: '2026-12-21T18:58:40Z'
+variant: default
+variant_args: []
+wall_time_s: 4694.9
