@@ -24,6 +24,7 @@ def run_script(name, *args, cwd=ROOT):
     (["--stock-mpe2"], "adapter/stock-mpe2"),
     (["--stock-padding", "--env", "communication", "--n-demos", "50"], "PadSpaces/stock-padding"),
     (["--algo", "rmappo", "--chunk-length", "4", "--env", "formation-32-0.15", "--n-demos", "16"], "chunks-4/episodes"),
+    (["--algo", "rmappo", "--lstm-loop", "--env", "formation-32-0.15", "--n-demos", "16"], "one-call/lstm-loop"),
 ])
 def test_throughput_prints_the_ratio_of_its_two_arms(args, arms):
     out = run_script("throughput.py", *TINY, *args)
@@ -123,21 +124,32 @@ def test_formation_endings_splits_the_shares_between_parked_and_walking_agents(m
     assert total[2]["walking_gain_share"] == [0.1] and total[2]["parked_d"] == [0.8, 0.8]
 
 
-def test_formation_endings_says_where_a_team_that_ran_out_of_time_stalled(monkeypatch):
+STAY, UP, DOWN, LEFT, RIGHT = range(5)
+
+
+def play_five_by_five(monkeypatch, moves):
+    """``formation_endings.LastMove`` over a 5x5 open map (goals: agent 0 on its start, agent 1 two cells down,
+    agent 2 two cells left), after playing ``moves`` (one action per agent per step; the episode ends with them)."""
     monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
-    from formation_endings import LastMove, stall
+    from formation_endings import LastMove
 
     from edrd_sb3.envs.formation import FormationEnv
 
-    stay, up, down, left, right = range(5)
     env = LastMove(FormationEnv(maps=[np.zeros((5, 5), dtype=bool)], starts=[(0, 0), (0, 4), (4, 4)],
-                                goals=[(0, 0), (2, 4), (4, 2)], max_steps=6))
+                                goals=[(0, 0), (2, 4), (4, 2)], max_steps=len(moves)))
     env.reset(seed=0)
-    agents = env.possible_agents
-    # agent 0 stands on its goal, agent 1 steps down and up (never arrives), agent 2 walks left twice and stops
-    for moves in [(stay, down, left), (stay, up, left), (stay, down, stay), (stay, up, stay), (stay, down, stay), (stay, up, stay)]:
-        *_, truncations, _ = env.step(dict(zip(agents, moves)))
+    for step in moves:
+        *_, truncations, _ = env.step(dict(zip(env.possible_agents, step)))
     assert all(truncations.values())
+    return env
+
+
+def test_formation_endings_says_where_a_team_that_ran_out_of_time_stalled(monkeypatch):
+    # agent 0 stands on its goal, agent 1 steps down and up (never arrives), agent 2 walks left twice and stops
+    env = play_five_by_five(monkeypatch, [(STAY, DOWN, LEFT), (STAY, UP, LEFT), (STAY, DOWN, STAY), (STAY, UP, STAY),
+                                          (STAY, DOWN, STAY), (STAY, UP, STAY)])
+    from formation_endings import stall
+
     out = stall(env)
     assert out["final_on_goal"] == [True, False, True]
     assert out["final_distance"] == [0, 2, 0]
@@ -148,18 +160,10 @@ def test_formation_endings_says_where_a_team_that_ran_out_of_time_stalled(monkey
 
 
 def test_formation_endings_tells_steps_toward_the_goal_from_steps_away_and_pays_each_kind(monkeypatch):
-    monkeypatch.syspath_prepend(os.path.join(ROOT, "benchmarks"))
-    from formation_endings import MOVE_KINDS, LastMove, add_move_pay, move_kinds
-
-    from edrd_sb3.envs.formation import FormationEnv
-
-    stay, up, down, left, right = range(5)
-    env = LastMove(FormationEnv(maps=[np.zeros((5, 5), dtype=bool)], starts=[(0, 0), (0, 4), (4, 4)],
-                                goals=[(0, 0), (2, 4), (4, 2)], max_steps=4))
-    env.reset(seed=0)
     # agent 0 is parked on its goal, agent 1 steps down and up, agent 2 walks left twice, then is parked
-    for moves in [(stay, down, left), (stay, up, left), (stay, down, right), (stay, up, stay)]:
-        env.step(dict(zip(env.possible_agents, moves)))
+    env = play_five_by_five(monkeypatch, [(STAY, DOWN, LEFT), (STAY, UP, LEFT), (STAY, DOWN, RIGHT), (STAY, UP, STAY)])
+    from formation_endings import MOVE_KINDS, add_move_pay, move_kinds
+
     kinds = [[MOVE_KINDS[k] for k in row] for row in move_kinds(env, collided=False).T]
     assert kinds[0] == ["parked"] * 4
     assert kinds[1] == ["toward", "away", "toward", "away"]
