@@ -5,6 +5,7 @@ import pytest
 import torch as th
 from sb3_contrib import RecurrentPPO
 from stable_baselines3 import A2C, PPO
+from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.logger import configure
 from stable_baselines3.common.vec_env import VecNormalize
 
@@ -197,23 +198,36 @@ def test_share_statistics_say_who_is_paid_and_the_least_paid_living_agent(team_e
 
 
 def test_train_until_freezes_the_discriminator_and_keeps_logging_the_shares(team_env_factory):
+    class PairsAtRolloutEnd(BaseCallback):
+        def __init__(self):
+            super().__init__()
+            self.counts = []
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:  # runs before EDRDCallback's, which trains on or drops the pairs
+            self.counts.append(len(self.training_env.reward_model.pairs))
+
     def discriminator_after(train_until, rollouts):
         venv = edrd_env(team_env_factory)
         model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, seed=0)  # 12 slots: 96 timesteps per rollout
-        callback = EDRDCallback(n_updates=2, batch_size=16, train_until=train_until)
+        callback, probe = EDRDCallback(n_updates=2, batch_size=16, train_until=train_until), PairsAtRolloutEnd()
         states = [{k: v.clone() for k, v in venv.reward_model.discriminators.networks.state_dict().items()}]
         for _ in range(rollouts):
-            model.learn(96, callback=callback, reset_num_timesteps=False)
+            model.learn(96, callback=[probe, callback], reset_num_timesteps=False)
             states.append({k: v.clone() for k, v in venv.reward_model.discriminators.networks.state_dict().items()})
-        return states, callback
+        return states, callback, probe.counts
 
-    frozen, callback = discriminator_after(train_until=192, rollouts=4)
+    frozen, callback, pair_counts = discriminator_after(train_until=192, rollouts=4)
     assert callback.frozen and "share_entropy" in callback.last_metrics and "loss" not in callback.last_metrics
     assert not all(th.equal(frozen[0][k], frozen[1][k]) for k in frozen[0])  # trained after the first rollout (96)
     assert all(th.equal(frozen[1][k], frozen[4][k]) for k in frozen[1])  # and never from 192 timesteps on
-    assert len(callback.reward_model.pairs) == 0  # the frozen rollouts' pairs are not kept
-    trained, _ = discriminator_after(train_until=None, rollouts=4)
+    assert pair_counts == [96, 96, 0, 0]  # once frozen, the rollouts' pairs are not even recorded
+    assert len(callback.reward_model.pairs) == 0
+    trained, _, pair_counts = discriminator_after(train_until=None, rollouts=4)
     assert not all(th.equal(trained[1][k], trained[4][k]) for k in trained[1])
+    assert pair_counts == [96] * 4
     with pytest.raises(ValueError, match="train_until must be a number of timesteps"):
         EDRDCallback(train_until=-1)
 

@@ -53,6 +53,7 @@ class EDRDRewardModel:
         act_dtype = np.dtype(np.int64) if space.dtype is not None and space.dtype.kind in "iu" else np.dtype(np.float32)
         self.pairs = PairBuffer(buffer_size, discriminators.observation_space.shape, space.shape, act_dtype)
         self.rng = np.random.default_rng(seed)
+        self.keep_pairs = True  # False while nothing will train on them (a frozen discriminator)
         self._entropy_sum = 0.0
         self._entropy_count = 0
         self._share_sum: Any = 0.0  # per agent index, once shares were recorded
@@ -123,7 +124,10 @@ class EDRDRewardModel:
         return d
 
     def record(self, obs: np.ndarray, actions: np.ndarray, keep: Optional[np.ndarray] = None) -> None:
-        """Store the slots' pairs for the next :meth:`train` (``keep``: per-slot mask, e.g. living agents)."""
+        """Store the slots' pairs for the next :meth:`train` (``keep``: per-slot mask, e.g. living agents);
+        nothing while ``keep_pairs`` is off."""
+        if not self.keep_pairs:
+            return
         type_ids = self.layout.slot_type_ids
         if keep is not None:
             keep = np.asarray(keep, dtype=bool).reshape(-1)

@@ -67,7 +67,11 @@ class EDRDCallback(BaseCallback):
     @property
     def frozen(self) -> bool:
         """The discriminators no longer train (``train_until`` reached)."""
-        return self.train_until is not None and self.num_timesteps >= self.train_until
+        return self.train_until is not None and self.model.num_timesteps >= self.train_until
+
+    def _on_rollout_start(self) -> None:
+        if self.reward_model is not None:
+            self.reward_model.keep_pairs = not self.frozen  # a frozen D needs no pairs
 
     def _on_step(self) -> bool:
         return True
@@ -77,7 +81,7 @@ class EDRDCallback(BaseCallback):
         if self.reward_model is None or self.n_rollouts % self.train_every:
             return
         if self.frozen:
-            self.reward_model.pairs.clear()  # nothing trains on them any more
+            self.reward_model.pairs.clear()  # the rollout that reached train_until
             metrics = {}
         else:
             metrics = self.reward_model.train(self.n_updates, self.batch_size)
