@@ -6,29 +6,35 @@ The periodic evaluations in ``evaluations.npz`` play few episodes (10) on the *t
 every saved snapshot on the final evaluation's held-out episodes (for formation: each held-out map once), so a
 collapse or a best-of-training model can be read with 100 episodes a point. Prints a markdown table of the
 metric's mean with a 95 % bootstrap interval over episodes, the team return and the episode length, and with
-``--plot`` draws the metric against timesteps. Works on a run that is still training (it scores the
-checkpoints saved so far).
+``--plot`` draws the metric against timesteps; given several runs, one line each on one plot. Works on a run
+that is still training (it scores the checkpoints saved so far). Each snapshot's scores are kept in the run
+folder's ``checkpoint_scores.json``, so a second call (a finished run, another plot, an interrupted call) only
+plays the snapshots it has not scored yet, and ``benchmark archive`` keeps that file, so an archived run (no models)
+can still be tabulated and plotted.
 
     python benchmarks/checkpoint_scores.py bench/formation_table3_park/formation-64-0.15-rmappo-edrd-s0   # 100 held-out maps each
     python benchmarks/checkpoint_scores.py RUN --metric collision -n 50 --plot docs/img/run_checkpoints.png
+    python benchmarks/checkpoint_scores.py RUN_A RUN_B --labels edrd uniform --plot docs/img/a_vs_b.png
 """
 
 import argparse
 import io
+import json
 import os
 import re
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from edrd_sb3 import evaluate
-from edrd_sb3.core.atomic import atomic_path
+from edrd_sb3.core.atomic import atomic_path, atomic_write_text
 from edrd_sb3.zoo.curves import pyplot
 from edrd_sb3.zoo.runs import RunPaths, run_log_folder
 from progress_table import one_run_folder  # benchmarks/: the one run folder under a path
 
 METRIC_PREFERENCE = ("success", "win_rate", "team_return")  # the default metric: the first one the env reports
 CHECKPOINT_STEPS = re.compile(r"rl_model_(\d+)_steps\.zip$")
+SCORES_FILE = os.path.basename(RunPaths("", "").checkpoint_scores)  # per-snapshot results kept in the run folder
 
 
 def mean_interval(values: np.ndarray, reps: int = 2000, seed: int = 0) -> Tuple[float, float, float]:
@@ -52,43 +58,87 @@ def pick_metric(results: Dict[str, np.ndarray], metric: Optional[str]) -> str:
     return next(name for name in METRIC_PREFERENCE if name in results)
 
 
-def snapshots(paths: RunPaths, with_best: bool) -> List[Tuple[str, Optional[int], str, List[str]]]:
-    """(label, timesteps or None, run folder, the ``evaluate`` flags that load it) of every checkpoint, then best,
-    then final; a continued run's checkpoints come from every part of its history (:meth:`RunPaths.chain`),
-    a later part's where two saved the same timestep."""
+def snapshots(
+    paths: RunPaths, with_best: bool, archived: Sequence[Dict[str, Any]] = ()
+) -> List[Tuple[str, Optional[int], str, List[str], Optional[str]]]:
+    """(label, timesteps or None, run folder, the ``evaluate`` flags that load it, the model file) of every
+    checkpoint, then best, then final; a continued run's checkpoints come from every part of its history
+    (:meth:`RunPaths.chain`), a later part's where two saved the same timestep. A run without models (an archive)
+    gives the ``archived`` score records instead (model file ``None``)."""
     by_steps = {}
     for root in paths.chain():
         for path in RunPaths(root, paths.env).checkpoints():
-            by_steps[int(CHECKPOINT_STEPS.search(path).group(1))] = root
-    found = [(f"checkpoint {steps}", steps, root, ["--load-checkpoint", str(steps)]) for steps, root in sorted(by_steps.items())]
+            by_steps[int(CHECKPOINT_STEPS.search(path).group(1))] = (root, path)
+    found = [(f"checkpoint {steps}", steps, root, ["--load-checkpoint", str(steps)], path)
+             for steps, (root, path) in sorted(by_steps.items())]
     if with_best and os.path.isfile(paths.best_model):
-        found.append(("best_model.zip", None, paths.root, ["--load-best"]))
+        found.append(("best_model.zip", None, paths.root, ["--load-best"], paths.best_model))
     if os.path.isfile(paths.final_model):
-        found.append(("final model", None, paths.root, []))
+        found.append(("final model", None, paths.root, [], paths.final_model))
+    if not found and archived:
+        parent = os.path.dirname(paths.root)
+        order = {"best_model.zip": 1, "final model": 2}
+        kept = [r for r in archived if with_best or r["label"] != "best_model.zip"]
+        kept.sort(key=lambda r: (order.get(r["label"], 0), r["steps"] or 0))
+        found = [(r["label"], r["steps"], os.path.join(parent, r["part"]), [], None) for r in kept]
     if not found:
-        raise SystemExit(f"{paths.root} holds no checkpoints and no final model (`benchmark archive` keeps no models; "
-                         "point this at the run's own folder, and train with --save-freq N for checkpoints).")
+        raise SystemExit(f"{paths.root} holds no checkpoints, no final model and no {SCORES_FILE} (`benchmark archive` keeps no "
+                         "models; point this at the run's own folder, and train with --save-freq N for checkpoints).")
     return found
 
 
+def snapshot_stamp(model_file: str) -> Dict[str, int]:
+    """What tells a model file from the one a cached score was played with (a best model saved again)."""
+    stat = os.stat(model_file)
+    return {"mtime_ns": stat.st_mtime_ns, "bytes": stat.st_size}
+
+
+def load_scores(folder: str) -> List[Dict[str, Any]]:
+    """The records of :data:`SCORES_FILE` in ``folder`` (none if it has no such file)."""
+    path = RunPaths(folder, "").checkpoint_scores
+    if not os.path.isfile(path):
+        return []
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)["snapshots"]
+
+
+def cached(records: Sequence[Dict[str, Any]], label: str, root: str, n_episodes: int) -> Optional[Dict[str, Any]]:
+    """The record of snapshot ``label`` of run part ``root`` played for ``n_episodes`` episodes, if kept."""
+    part = os.path.basename(root)
+    return next((r for r in records if (r["label"], r["part"], r["episodes"]) == (label, part, n_episodes)), None)
+
+
 def score_run(
-    folder: str, n_episodes: Optional[int], with_best: bool, metric: Optional[str]
+    folder: str, n_episodes: Optional[int], with_best: bool, metric: Optional[str], rescore: bool = False
 ) -> Tuple[List[Tuple[str, Optional[int], Dict[str, np.ndarray]]], str]:
     """Each snapshot's per-episode results of ``evaluate`` (the run's own held-out episodes and env kwargs), and the
-    metric to report (checked on the first snapshot, so a wrong ``metric`` fails before the rest are played)."""
+    metric to report (checked on the first snapshot, so a wrong ``metric`` fails before the rest are played).
+    Scores kept in the run folder's :data:`SCORES_FILE` are reused while the model file is unchanged (``rescore``:
+    never); new ones are added to it one snapshot at a time. An archived run (no models) is read from that file."""
     args = RunPaths(folder, "").read_args()
     env, algo = str(args["env"]), str(args["algo"])
     paths = RunPaths(folder, env)
     if n_episodes is None:  # as many as the run's own final evaluation (train's default: 100)
         n_episodes = int(args.get("final_eval_episodes") or 100)
+    records = [] if rescore else load_scores(folder)
+    found = snapshots(paths, with_best, archived=[r for r in records if r["episodes"] == n_episodes])
     scored = []
-    for label, steps, root, flags in snapshots(paths, with_best):
-        exp_id = os.path.basename(root).rsplit("_", 1)[-1]
-        base = ["--algo", algo, "--env", env, "-f", run_log_folder(RunPaths(root, env)), "--exp-id", exp_id, "-n", str(n_episodes)]
-        results = evaluate.main([*base, *flags], out=io.StringIO())
+    for label, steps, root, flags, model_file in found:
+        record = cached(records, label, root, n_episodes)
+        if record is None or (model_file is not None and record["stamp"] != snapshot_stamp(model_file)):
+            exp_id = os.path.basename(root).rsplit("_", 1)[-1]
+            base = ["--algo", algo, "--env", env, "-f", run_log_folder(RunPaths(root, env)), "--exp-id", exp_id, "-n", str(n_episodes)]
+            results = evaluate.main([*base, *flags], out=io.StringIO())
+            records = [r for r in records if r is not record] + [{
+                "label": label, "steps": steps, "part": os.path.basename(root), "episodes": n_episodes,
+                "stamp": snapshot_stamp(model_file), "results": {k: np.asarray(v, dtype=np.float64).tolist() for k, v in results.items()},
+            }]
+            atomic_write_text(paths.checkpoint_scores, json.dumps({"snapshots": records}))
+            print(f"scored {label}", flush=True)
+        else:
+            results = {k: np.asarray(v, dtype=np.float64) for k, v in record["results"].items()}
         metric = pick_metric(results, metric)
         scored.append((label, steps, results))
-        print(f"scored {label}", flush=True)
     return scored, metric
 
 
@@ -102,18 +152,25 @@ def print_table(scored: Sequence[Tuple[str, Optional[int], Dict[str, np.ndarray]
         print(f"| {label} | {mean:.2f} [{low:.2f}, {high:.2f}] | {np.mean(results['team_return']):.2f} | {np.nanmean(length):.1f} |")
 
 
-def plot_scores(scored: Sequence[Tuple[str, Optional[int], Dict[str, np.ndarray]]], metric: str, out: str, title: str) -> None:
+Scored = Sequence[Tuple[str, Optional[int], Dict[str, np.ndarray]]]
+
+
+def plot_scores(runs: Sequence[Tuple[str, Scored]], metric: str, out: str, title: str) -> None:
+    """The metric over the checkpoints' timesteps with its interval, one line per (label, scored) run; for a
+    single run also the best and final models as horizontal lines."""
     plt = pyplot()
-    points = [(steps, mean_interval(results[metric])) for _, steps, results in scored if steps is not None]
     fig, ax = plt.subplots(figsize=(6, 3.5))
-    if points:
-        x = np.array([p[0] for p in points], dtype=float)
-        y = np.array([p[1] for p in points])
-        ax.plot(x, y[:, 0], marker="o", label="checkpoints")
-        ax.fill_between(x, y[:, 1], y[:, 2], alpha=0.2)
-    for label, steps, results in scored:
-        if steps is None:
-            ax.axhline(mean_interval(results[metric])[0], linestyle="--" if "best" in label else ":", color="gray", label=label)
+    for name, scored in runs:
+        points = [(steps, mean_interval(results[metric])) for _, steps, results in scored if steps is not None]
+        if points:
+            x = np.array([p[0] for p in points], dtype=float)
+            y = np.array([p[1] for p in points])
+            ax.plot(x, y[:, 0], marker="o", label=name)
+            ax.fill_between(x, y[:, 1], y[:, 2], alpha=0.2)
+    if len(runs) == 1:
+        for label, steps, results in runs[0][1]:
+            if steps is None:
+                ax.axhline(mean_interval(results[metric])[0], linestyle="--" if "best" in label else ":", color="gray", label=label)
     ax.set_xlabel("timesteps")
     ax.set_ylabel(f"{metric} (held-out)")
     ax.set_title(title, fontsize=9)
@@ -126,22 +183,35 @@ def plot_scores(scored: Sequence[Tuple[str, Optional[int], Dict[str, np.ndarray]
     print(f"Saved {out}")
 
 
+def cell_name(folder: str) -> str:
+    """The benchmark cell (or log folder) a run folder ``<cell>/<algo>/<env>_<id>`` belongs to."""
+    return os.path.basename(os.path.dirname(os.path.dirname(folder)))
+
+
 def main(argv: Optional[Sequence[str]] = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("run", help="a run folder (or a benchmark cell holding one)")
+    parser.add_argument("runs", nargs="+", metavar="run", help="a run folder (or a benchmark cell holding one); several: one line each on the plot")
     parser.add_argument("-n", "--episodes", type=int, default=None,
                         help="episodes per snapshot (default: the run's final evaluation's, e.g. 100: each held-out formation map once)")
     parser.add_argument("--metric", default=None, help="default: success (formation), win_rate (SMAX), else team_return")
     parser.add_argument("--no-best", action="store_true", help="leave best_model.zip out")
     parser.add_argument("--plot", metavar="OUT.png", default=None, help="also draw the metric over timesteps")
+    parser.add_argument("--rescore", action="store_true", help=f"play every snapshot again, ignoring the kept {SCORES_FILE}")
+    parser.add_argument("--labels", nargs="+", default=None, help="the runs' names on the plot (default: their benchmark cells)")
     args = parser.parse_args(argv)
-    folder = one_run_folder(args.run, holding="args.yml", hint="")
-    scored, metric = score_run(folder, args.episodes, not args.no_best, args.metric)
-    print(f"\n{folder}: held-out episodes of train's final evaluation (python -m edrd_sb3.evaluate per snapshot)")
-    print_table(scored, metric)
+    if args.labels is not None and len(args.labels) != len(args.runs):
+        parser.error(f"--labels gives {len(args.labels)} names for {len(args.runs)} runs; give one per run.")
+    folders = [one_run_folder(run, holding="args.yml", hint="") for run in args.runs]
+    labels = args.labels or [cell_name(folder) for folder in folders]
+    runs, metric = [], args.metric
+    for label, folder in zip(labels, folders):
+        scored, metric = score_run(folder, args.episodes, not args.no_best, metric, args.rescore)
+        print(f"\n{folder}: held-out episodes of train's final evaluation (python -m edrd_sb3.evaluate per snapshot)")
+        print_table(scored, metric)
+        runs.append((label, scored))
     if args.plot:
-        cell = os.path.basename(os.path.dirname(os.path.dirname(folder)))  # the benchmark cell (or log folder)
-        plot_scores(scored, metric, args.plot, f"{cell}: {os.path.basename(folder)}")
+        title = f"{cell_name(folders[0])}: {os.path.basename(folders[0])}" if len(folders) == 1 else ", ".join(labels)
+        plot_scores(runs, metric, args.plot, title)
 
 
 if __name__ == "__main__":

@@ -97,13 +97,27 @@ def test_checkpoint_scores_scores_every_snapshot_on_the_held_out_maps(tmp_path):
         mean, low, high = (float(x) for x in re.findall(r"[0-9.]+", row[2]))
         assert 0 <= low <= mean <= high <= 1
     assert plot.stat().st_size > 0
-    # a metric the env does not report, and an archive (no models), end with a line that says what to do
+    table = [line for line in out.splitlines() if line.startswith("|")]
+    assert out.count("scored ") == len(rows)
+    # the scores are kept: a second call plays nothing and prints the same table; --rescore plays them all again
+    again = run_script("checkpoint_scores.py", str(tmp_path), "-n", "3")
+    assert "scored " not in again and [line for line in again.splitlines() if line.startswith("|")] == table
+    assert run_script("checkpoint_scores.py", str(tmp_path), "-n", "3", "--rescore").count("scored ") == len(rows)
+    # a metric the env does not report ends with a line that says what to do
     bad = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "checkpoint_scores.py"), str(tmp_path), "-n", "1",
                           "--no-best", "--metric", "win_rate"], env=ENV, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert bad.returncode != 0 and "--metric 'win_rate' is not among the evaluation's metrics" in bad.stderr and "success" in bad.stderr
+    # an archive keeps no models but keeps the scores: same table, and two runs on one plot
     from edrd_sb3.zoo.benchmark import archive_benchmark
 
     archive_benchmark(str(tmp_path), str(tmp_path / "archive"))
+    both = tmp_path / "both.png"
+    archived = run_script("checkpoint_scores.py", str(tmp_path / "archive"), str(next(tmp_path.glob("ppo/*"))), "-n", "3",
+                          "--labels", "archived", "live", "--plot", str(both))
+    assert "scored " not in archived and both.stat().st_size > 0
+    assert [line for line in archived.splitlines() if line.startswith("|")] == table * 2
+    # ... and without them it says where to point the script instead of failing on a missing file
+    os.remove(next((tmp_path / "archive").glob("ppo/*/checkpoint_scores.json")))
     bad = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "checkpoint_scores.py"), str(tmp_path / "archive")],
                          env=ENV, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert bad.returncode != 0 and "`benchmark archive` keeps no models" in bad.stderr

@@ -499,8 +499,8 @@ def _copy_atomic(source: str, target: str) -> None:
 def archive_benchmark(bench: str, dest: str) -> List[str]:
     """
     Copy what ``report`` reads (``grid.yml``, each cell's ``cell.yml``, each finished run's summary,
-    arguments, config, command and ``evaluations.npz``) and the run's ``progress.csv`` (training statistics,
-    for ``plot --key``) from ``bench`` to ``dest``, same layout, no models: tens to a few hundred KB per run,
+    arguments, config, command and ``evaluations.npz``), the run's ``progress.csv`` (training statistics,
+    for ``plot --key``) and its held-out checkpoint scores if they were played (``checkpoint_scores.json``) from ``bench`` to ``dest``, same layout, no models: tens to a few hundred KB per run,
     small enough to commit, so a table can be regenerated and extended with more seeds after the benchmark
     folder is gone (``report dest new_bench``).
 
@@ -517,7 +517,8 @@ def archive_benchmark(bench: str, dest: str) -> List[str]:
     for folder in runs:
         relative = os.path.relpath(folder, bench)
         paths = RunPaths(folder, "")  # run-folder file names come from zoo/runs.py, the one owner
-        for source in (paths.summary, paths.args, paths.config, paths.command, paths.evaluations, paths.progress):
+        for source in (paths.summary, paths.args, paths.config, paths.command, paths.evaluations, paths.progress,
+                       paths.checkpoint_scores):
             if os.path.isfile(source):
                 _copy_atomic(source, os.path.join(dest, relative, os.path.basename(source)))
         cell_state = os.path.join(os.path.dirname(os.path.dirname(folder)), CELL_STATE)

@@ -138,6 +138,11 @@ class RunPaths:
         return os.path.join(self.root, "progress.csv")
 
     @property
+    def checkpoint_scores(self) -> str:
+        """Held-out scores of the run's snapshots, written by ``benchmarks/checkpoint_scores.py`` (kept by ``archive``)."""
+        return os.path.join(self.root, "checkpoint_scores.json")
+
+    @property
     def summary(self) -> str:
         """Written by ``ExperimentManager.finish``: its presence with ``interrupted: null`` marks a finished run."""
         return os.path.join(self.root, "summary.yml")
