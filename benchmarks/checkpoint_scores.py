@@ -210,7 +210,8 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
         print_table(scored, metric)
         runs.append((label, scored))
     if args.plot:
-        title = f"{cell_name(folders[0])}: {os.path.basename(folders[0])}" if len(folders) == 1 else ", ".join(labels)
+        envs = sorted({str(RunPaths(folder, "").read_args()["env"]) for folder in folders})
+        title = f"{cell_name(folders[0])}: {os.path.basename(folders[0])}" if len(folders) == 1 else f"{', '.join(envs)}: {len(folders)} runs"
         plot_scores(runs, metric, args.plot, title)
 
 

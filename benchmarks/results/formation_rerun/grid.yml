@@ -120,3 +120,11 @@ train_args:
 variants:
 - args: []
   name: default
+- args:
+  - -params
+  - edrd.train_until:2500000
+  name: freeze25
+- args:
+  - -params
+  - edrd.uniform_mix:0.5
+  name: mix50
