@@ -186,9 +186,11 @@ def test_learn_runs_with_every_algorithm_and_logs(team_env_factory, algo, tmp_pa
 def test_share_statistics_say_who_is_paid_and_the_least_paid_living_agent(team_env_factory):
     reward_model = edrd_env(team_env_factory).reward_model
     reward_model.pop_share_statistics()  # whatever the env's first steps recorded
-    reward_model.record_shares(np.array([[0.5, 0.3, 0.2], [0.2, 0.2, 0.6]]))
-    reward_model.record_shares(np.array([[0.5, 0.5, 0.0]]))  # agent 2 out of the episode: not the least paid
+    reward_model.record_shares(np.array([[0.5, 0.3, 0.2], [0.2, 0.2, 0.6]]), np.array([[0.9, 0.5, 0.1], [0.2, 0.2, 0.2]]))
+    # agent 2 out of the episode: not the least paid, and its D is not the policy's
+    reward_model.record_shares(np.array([[0.5, 0.5, 0.0]]), np.array([[0.4, 0.6, 0.99]]))
     stats = reward_model.pop_share_statistics()
+    assert stats["d_policy"] == pytest.approx((0.9 + 0.5 + 0.1 + 0.2 + 0.2 + 0.2 + 0.4 + 0.6) / 8)
     assert [stats[f"share/{i}"] for i in range(3)] == pytest.approx([0.4, 1.0 / 3, 0.8 / 3])
     assert stats["share_min"] == pytest.approx((0.2 + 0.2 + 0.5) / 3)
     assert stats["share_entropy"] == pytest.approx(
@@ -221,6 +223,7 @@ def test_train_until_freezes_the_discriminator_and_keeps_logging_the_shares(team
 
     frozen, callback, pair_counts = discriminator_after(train_until=192, rollouts=4)
     assert callback.frozen and "share_entropy" in callback.last_metrics and "loss" not in callback.last_metrics
+    assert 0 < callback.last_metrics["d_policy"] < 1  # what the frozen D makes of the policy's pairs
     assert not all(th.equal(frozen[0][k], frozen[1][k]) for k in frozen[0])  # trained after the first rollout (96)
     assert all(th.equal(frozen[1][k], frozen[4][k]) for k in frozen[1])  # and never from 192 timesteps on
     assert pair_counts == [96, 96, 0, 0]  # once frozen, the rollouts' pairs are not even recorded

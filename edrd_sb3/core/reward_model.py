@@ -58,6 +58,8 @@ class EDRDRewardModel:
         self._entropy_count = 0
         self._share_sum: Any = 0.0  # per agent index, once shares were recorded
         self._min_share_sum = 0.0
+        self._d_sum = 0.0  # D of the living agents' scored pairs, for d_policy
+        self._d_count = 0
 
     @classmethod
     def from_demonstrations(
@@ -135,24 +137,33 @@ class EDRDRewardModel:
         if len(obs):
             self.pairs.add(obs, actions, type_ids)
 
-    def record_shares(self, shares: np.ndarray) -> None:
+    def record_shares(self, shares: np.ndarray, scores: Optional[np.ndarray] = None) -> None:
         """Accumulate, for logging, the teams' shares ``(n_teams, n_agents)`` (0 for agents out of the episode):
-        their entropy, each agent's share and the smallest share of a living agent."""
+        their entropy, each agent's share and the smallest share of a living agent; and with ``scores`` (D of the
+        same slots) the mean D of the living agents' pairs."""
         shares = np.asarray(shares, dtype=np.float64)
         self._entropy_sum += float(share_entropy(shares).sum())
         self._entropy_count += len(shares)
         self._share_sum = self._share_sum + shares.sum(axis=0)
         self._min_share_sum += float(np.where(shares > 0, shares, np.inf).min(axis=1).sum())
+        if scores is not None:
+            living = shares > 0
+            self._d_sum += float(np.asarray(scores, dtype=np.float64)[living].sum())
+            self._d_count += int(living.sum())
 
     def pop_share_statistics(self) -> Dict[str, float]:
         """Means over the team-steps since the last call (empty if nothing was split): ``share_entropy``,
-        ``share_min`` (the least paid living agent's share) and ``share/<agent index>``; resets them."""
+        ``share_min`` (the least paid living agent's share), ``share/<agent index>`` and, if scores were recorded,
+        ``d_policy`` (D of the living agents' pairs when they were scored: also while D is frozen); resets them."""
         if self._entropy_count == 0:
             return {}
         count = self._entropy_count
         stats = {"share_entropy": self._entropy_sum / count, "share_min": self._min_share_sum / count}
         stats.update({f"share/{i}": float(v) / count for i, v in enumerate(np.atleast_1d(self._share_sum))})
+        if self._d_count:
+            stats["d_policy"] = self._d_sum / self._d_count
         self._entropy_sum, self._entropy_count, self._share_sum, self._min_share_sum = 0.0, 0, 0.0, 0.0
+        self._d_sum, self._d_count = 0.0, 0
         return stats
 
     # -- trained by the callback -------------------------------------------------------------------

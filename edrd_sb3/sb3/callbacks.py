@@ -15,7 +15,9 @@ class EDRDCallback(BaseCallback):
     :class:`~edrd_sb3.sb3.reward_wrapper.EDRDRewardWrapper` (found in the env chain) for
     ``n_updates`` minibatch steps per agent type, on the rollout's agent pairs (label 0) vs expert
     pairs (label 1). Logs under ``edrd/``: ``loss``, ``expert_accuracy``, ``agent_accuracy``,
-    ``d_expert``, ``d_agent``, ``share_entropy`` (``<name>/<type>`` when agents are heterogeneous).
+    ``d_expert``, ``d_agent`` (``<name>/<type>`` when agents are heterogeneous), and what the rollout's shares were:
+    ``share_entropy``, ``share_min``, ``share/<agent>`` and ``d_policy`` (the mean D they were computed from; still
+    logged once ``train_until`` has frozen D).
     Works unchanged with PPO, A2C and sb3-contrib's RecurrentPPO.
 
     :param n_updates: discriminator steps per agent type per rollout

@@ -293,7 +293,7 @@ class EDRDRewardWrapper(VecEnvWrapper):
             shares = normalize_weights(np.ones_like(d), active)
         elif self.mode == "edrd":
             split = reward_shares(d, team_r, self.sign_aware, active, self.eps, self.uniform_mix)
-            self.reward_model.record_shares(split)  # D's split among the living, before any drop
+            self.reward_model.record_shares(split, d)  # D's split among the living, before any drop
             shares = self._drop_dead(split, active)
             new_rewards = rewards_from_shares(shares, d, team_r, self.bonus_coef, active, self.eps)
         else:  # team or uniform, with an imitation bonus on top
