@@ -10,7 +10,8 @@
     python benchmarks/throughput.py --stock-padding --env communication   # SuperSuit's padding vs PadSpaces
     python benchmarks/throughput.py --algo rmappo --lstm-loop --env formation-64-0.15 --n-envs 32 --n-steps 96 --n-demos 128
 
-Both models see the same VecEnv chain (make_vec_env -> EDRDRewardWrapper -> algo); the baseline
+Both models see the same VecEnv chain (make_vec_env -> EDRDRewardWrapper -> algo) and the zoo's policies (recurrent_ppo:
+``MaskedMlpLstmPolicy``, rmappo: ``RecurrentCentralCriticPolicy``, both with the one-call training pass); the baseline
 uses ``mode="team"`` (the wrapper passes rewards through, the callback trains nothing). With
 ``--algo mappo`` / ``rmappo`` the two models are the IPPO algorithm and its centralised-critic
 version (make_vec_env(state_info=True) -> EDRDRewardWrapper -> CentralStateVecEnv), both with
@@ -20,7 +21,7 @@ edrd_sb3/sb3/recurrent.py). With ``--stock-mpe2`` the two models are the same al
 mpe2's own ``parallel_env`` (PettingZoo's AEC-to-parallel conversion) and on the registered env
 (:class:`edrd_sb3.envs.mpe.MPEParallelEnv`); with ``--stock-padding`` a heterogeneous env padded by
 SuperSuit's ``pad_observations_v0`` / ``pad_action_space_v0`` and by :class:`edrd_sb3.envs.padding.PadSpaces`; with
-``--lstm-loop`` rmappo training on whole rollout rows with sb3-contrib's step-by-step LSTM pass and with one LSTM call
+``--lstm-loop`` rmappo or recurrent_ppo training on whole rollout rows with sb3-contrib's step-by-step LSTM pass and with one LSTM call
 over the rows cut at their episode starts (:class:`edrd_sb3.sb3.recurrent.SegmentedSequencesMixin`). Chunks of
 ``--chunk`` timesteps alternate between the two models so machine noise hits both alike; the
 ratio of median steps/s is what to read (absolute numbers drift on shared machines).
@@ -40,6 +41,7 @@ from sb3_contrib.common.recurrent.policies import RecurrentActorCriticPolicy
 from stable_baselines3 import PPO
 
 from edrd_sb3 import CentralStateVecEnv, EDRDCallback, EDRDRewardWrapper, collect_demonstrations, make_vec_env
+from edrd_sb3.sb3.action_mask import MaskedRecurrentActorCriticPolicy
 from edrd_sb3.sb3.central_critic import CentralCriticPolicy, RecurrentCentralCriticPolicy
 from edrd_sb3.sb3.recurrent import chunk_training_sequences
 
@@ -58,7 +60,7 @@ def build(env: str, mode: str, algo: str, n_envs: int, n_steps: int, demos, seed
         model = PPO(CentralCriticPolicy if central else "MlpPolicy", venv, n_steps=n_steps, batch_size=batch_size, seed=seed)
     else:
         model = RecurrentPPO(
-            RecurrentCentralCriticPolicy if central else "MlpLstmPolicy", venv, n_steps=n_steps, batch_size=batch_size,
+            RecurrentCentralCriticPolicy if central else MaskedRecurrentActorCriticPolicy, venv, n_steps=n_steps, batch_size=batch_size,
             policy_kwargs=dict(lstm_hidden_size=64), seed=seed,
         )
     if chunk_length:
@@ -108,14 +110,14 @@ def main() -> None:
     parser.add_argument("--stock-mpe2", action="store_true", help="MPE envs: mpe2's own parallel_env vs MPEParallelEnv")
     parser.add_argument("--stock-padding", action="store_true", help="heterogeneous envs: SuperSuit's padding vs PadSpaces")
     parser.add_argument("--lstm-loop", action="store_true",
-                        help="rmappo: sb3-contrib's step-by-step LSTM training pass vs one call (SegmentedSequencesMixin), whole rollout rows")
+                        help="recurrent_ppo / rmappo: sb3-contrib's step-by-step LSTM training pass vs one call (SegmentedSequencesMixin), whole rollout rows")
     args = parser.parse_args()
     th.set_num_threads(args.threads)
 
     demos = collect_demonstrations(args.env, args.n_demos, seed=args.seed, progress=False)
     if args.lstm_loop:
-        if args.algo != "rmappo":
-            parser.error("--lstm-loop compares two training passes of rmappo's policy: use --algo rmappo")
+        if args.algo not in ("recurrent_ppo", "rmappo"):
+            parser.error("--lstm-loop compares two training passes of a recurrent policy: use --algo recurrent_ppo or rmappo")
         arms = {"lstm-loop": (args.env, args.mode, args.algo, args.n_steps, True),
                 "one-call": (args.env, args.mode, args.algo, args.n_steps, False)}
     elif args.chunk_length:

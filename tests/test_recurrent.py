@@ -181,3 +181,39 @@ def test_edrd_recurrent_policies_train_on_the_same_gradients_as_sb3_contrib_in_f
             assert calls["one_call"] > 0  # whole rollout rows hold episode starts: the one-call layout ran
     scale = gradients[False].abs().max()
     assert (gradients[True] - gradients[False]).abs().max() < 1e-5 * scale
+
+
+def test_the_padding_of_partial_rows_is_cut_into_pieces_no_longer_than_the_real_ones():
+    from edrd_sb3.sb3.recurrent import cut_padding
+
+    # sequence 0: six real steps, episodes of 3 and 3; sequence 1: two real steps, then four of padding
+    starts = th.tensor([[1, 0, 0, 1, 0, 0], [1, 0, 0, 0, 0, 0]], dtype=th.float32).flatten()
+    mask = th.tensor([[1, 1, 1, 1, 1, 1], [1, 1, 0, 0, 0, 0]], dtype=th.float32).flatten()
+    cut = cut_padding(starts, mask, n_seq=2)
+    assert cut.reshape(2, 6).tolist() == [[1, 0, 0, 1, 0, 0], [1, 0, 1, 0, 0, 1]]  # real starts kept, padding in 3s
+    holes = th.tensor([[1, 0, 1, 1, 1, 1], [1, 1, 1, 1, 1, 1]], dtype=th.float32).flatten()
+    assert th.equal(cut_padding(starts, holes, n_seq=2), starts)  # not sb3-contrib's end padding: left alone
+
+
+def test_whole_rows_of_a_minibatch_that_starts_inside_a_row_still_run_in_one_call(monkeypatch):
+    # sb3-contrib's minibatches start at a random step, so their first and last rows are partial and padded to the
+    # row length; without cut_padding that padding made one piece as long as a row, and the layout fell back
+    from edrd_sb3.sb3 import recurrent
+
+    results = []
+    original = recurrent.segmented_lstm_outputs
+
+    def recorded(*args, **kwargs):
+        out = original(*args, **kwargs)
+        results.append(out is not None)
+        return out
+
+    monkeypatch.setattr(recurrent, "segmented_lstm_outputs", recorded)
+    model = masked_rollout(64, one_call=True)
+    model.policy.set_training_mode(False)
+    assert max(error for error, _, _ in recompute(model)) < 1e-5
+    assert results and all(results), results
+    monkeypatch.setattr(recurrent, "cut_padding", lambda starts, mask, n_seq: starts)
+    results.clear()
+    recompute(model)
+    assert not all(results)  # the partial rows' padding is what made it fall back

@@ -49,7 +49,32 @@ class ChunkedSequencesMixin:
         finally:
             self.episode_starts = episode_starts
         # ... and the policy resets the LSTM states at the episode starts inside them
-        return samples._replace(episode_starts=self.pad_and_flatten(episode_starts[batch_inds]))  # type: ignore[attr-defined]
+        starts = self.pad_and_flatten(episode_starts[batch_inds])  # type: ignore[attr-defined]
+        return samples._replace(episode_starts=cut_padding(starts, samples.mask, samples.lstm_states.pi[0].shape[1]))
+
+
+def cut_padding(episode_starts: th.Tensor, mask: th.Tensor, n_seq: int) -> th.Tensor:
+    """
+    ``episode_starts`` (flat, ``n_seq`` padded sequences) with each sequence's padding (``mask`` 0, at its end, as
+    sb3-contrib pads) cut into pieces no longer than the longest real piece, each marked as an episode start.
+    The padding's outputs are masked out of every loss, so this changes no real output or gradient; it keeps
+    a partial sequence (a minibatch starts and ends inside rollout rows) from turning its padding into one
+    piece as long as the sequence, which would make :func:`segmented_lstm_outputs` fall back to the loop.
+    """
+    starts = episode_starts.reshape(n_seq, -1) > 0.5
+    real = mask.reshape(n_seq, -1) > 1e-8
+    column = th.arange(starts.shape[1], device=starts.device)
+    n_real = real.sum(dim=1, keepdim=True)
+    if not bool(real.any()) or not th.equal(real, column < n_real):  # padding not only at the ends: leave as is
+        return episode_starts
+    begins = starts.clone()
+    begins[:, 0] = True
+    flat_begins = begins.reshape(-1)
+    begin_index = th.nonzero(flat_begins).squeeze(1)
+    position = th.arange(flat_begins.numel(), device=starts.device) - begin_index[th.cumsum(flat_begins.long(), 0) - 1]
+    longest_real = int(position[real.reshape(-1)].max()) + 1
+    padding_starts = ~real & ((column - n_real) % longest_real == 0)
+    return (starts | padding_starts).to(episode_starts.dtype).reshape(episode_starts.shape)
 
 
 class ChunkedRecurrentRolloutBuffer(ChunkedSequencesMixin, RecurrentRolloutBuffer):
