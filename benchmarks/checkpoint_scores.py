@@ -82,8 +82,8 @@ def snapshots(
         kept.sort(key=lambda r: (order.get(r["label"], 0), r["steps"] or 0))
         found = [(r["label"], r["steps"], os.path.join(parent, r["part"]), [], None) for r in kept]
     if not found:
-        raise SystemExit(f"{paths.root} holds no checkpoints, no final model and no {SCORES_FILE} (`benchmark archive` keeps no "
-                         "models; point this at the run's own folder, and train with --save-freq N for checkpoints).")
+        raise SystemExit(f"{paths.root} holds no checkpoints, no final model and no {SCORES_FILE} (`benchmark archive` "
+                         "keeps no models; point this at the run's own folder, and train with --save-freq N for checkpoints).")
     return found
 
 
@@ -127,11 +127,13 @@ def score_run(
         record = cached(records, label, root, n_episodes)
         if record is None or (model_file is not None and record["stamp"] != snapshot_stamp(model_file)):
             exp_id = os.path.basename(root).rsplit("_", 1)[-1]
-            base = ["--algo", algo, "--env", env, "-f", run_log_folder(RunPaths(root, env)), "--exp-id", exp_id, "-n", str(n_episodes)]
+            base = ["--algo", algo, "--env", env, "-f", run_log_folder(RunPaths(root, env)), "--exp-id", exp_id,
+                    "-n", str(n_episodes)]
             results = evaluate.main([*base, *flags], out=io.StringIO())
+            per_episode = {k: np.asarray(v, dtype=np.float64).tolist() for k, v in results.items()}
             records = [r for r in records if r is not record] + [{
                 "label": label, "steps": steps, "part": os.path.basename(root), "episodes": n_episodes,
-                "stamp": snapshot_stamp(model_file), "results": {k: np.asarray(v, dtype=np.float64).tolist() for k, v in results.items()},
+                "stamp": snapshot_stamp(model_file), "results": per_episode,
             }]
             atomic_write_text(paths.checkpoint_scores, json.dumps({"snapshots": records}))
             print(f"scored {label}", flush=True)
@@ -190,14 +192,16 @@ def cell_name(folder: str) -> str:
 
 def main(argv: Optional[Sequence[str]] = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("runs", nargs="+", metavar="run", help="a run folder (or a benchmark cell holding one); several: one line each on the plot")
+    parser.add_argument("runs", nargs="+", metavar="run",
+                        help="a run folder (or a benchmark cell holding one); several: one line each on the plot")
     parser.add_argument("-n", "--episodes", type=int, default=None,
                         help="episodes per snapshot (default: the run's final evaluation's, e.g. 100: each held-out formation map once)")
     parser.add_argument("--metric", default=None, help="default: success (formation), win_rate (SMAX), else team_return")
     parser.add_argument("--no-best", action="store_true", help="leave best_model.zip out")
     parser.add_argument("--plot", metavar="OUT.png", default=None, help="also draw the metric over timesteps")
     parser.add_argument("--rescore", action="store_true", help=f"play every snapshot again, ignoring the kept {SCORES_FILE}")
-    parser.add_argument("--labels", nargs="+", default=None, help="the runs' names on the plot (default: their benchmark cells)")
+    parser.add_argument("--labels", nargs="+", default=None,
+                        help="the runs' names on the plot (default: their benchmark cells)")
     args = parser.parse_args(argv)
     if args.labels is not None and len(args.labels) != len(args.runs):
         parser.error(f"--labels gives {len(args.labels)} names for {len(args.runs)} runs; give one per run.")
@@ -211,7 +215,9 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
         runs.append((label, scored))
     if args.plot:
         envs = sorted({str(RunPaths(folder, "").read_args()["env"]) for folder in folders})
-        title = f"{cell_name(folders[0])}: {os.path.basename(folders[0])}" if len(folders) == 1 else f"{', '.join(envs)}: {len(folders)} runs"
+        title = f"{', '.join(envs)}: {len(folders)} runs"
+        if len(folders) == 1:
+            title = f"{cell_name(folders[0])}: {os.path.basename(folders[0])}"
         plot_scores(runs, metric, args.plot, title)
 
 

@@ -500,9 +500,10 @@ def archive_benchmark(bench: str, dest: str) -> List[str]:
     """
     Copy what ``report`` reads (``grid.yml``, each cell's ``cell.yml``, each finished run's summary,
     arguments, config, command and ``evaluations.npz``), the run's ``progress.csv`` (training statistics,
-    for ``plot --key``) and its held-out checkpoint scores if they were played (``checkpoint_scores.json``) from ``bench`` to ``dest``, same layout, no models: tens to a few hundred KB per run,
-    small enough to commit, so a table can be regenerated and extended with more seeds after the benchmark
-    folder is gone (``report dest new_bench``).
+    for ``plot --key``) and its held-out checkpoint scores if they were played (``checkpoint_scores.json``)
+    from ``bench`` to ``dest``, same layout, no models: tens to a few hundred KB per run, small enough to commit,
+    so a table can be regenerated and extended with more seeds after the benchmark folder is gone
+    (``report dest new_bench``).
 
     :return: the run folders archived (relative to ``bench``)
     """
