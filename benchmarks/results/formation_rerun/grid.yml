@@ -112,6 +112,7 @@ rewards:
 seeds:
 - 2
 - 0
+- 1
 train_args:
 - --verbose
 - '0'

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 58.80333333333332
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_collapse/formation-64-0.15-rmappo-edrd-s1/rmappo/formation-64-0.15_1
+seed: 1
+status: done
+updated: '2026-12-21T21:19:59Z'
+variant: default
+variant_args: []
+wall_time_s: 2507.1
