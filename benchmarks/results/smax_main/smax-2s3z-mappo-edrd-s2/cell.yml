@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 2
+env: smax-2s3z
+executor: local
+final_mean_team_return: 2.0000000280670065
+n_demos: null
+reward: edrd
+run_folder: /work/bench/smax_main/smax-2s3z-mappo-edrd-s2/mappo/smax-2s3z_2
+seed: 2
+status: done
+updated: '2026-12-21T21:58:13Z'
+variant: default
+variant_args: []
+wall_time_s: 3136.3
