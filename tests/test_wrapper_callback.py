@@ -235,6 +235,33 @@ def test_train_until_freezes_the_discriminator_and_keeps_logging_the_shares(team
         EDRDCallback(train_until=-1)
 
 
+def test_max_accuracy_trains_d_only_while_it_cannot_yet_tell_the_team_from_the_expert(team_env_factory):
+    # expert always plays 0, the untrained policy plays uniformly: D learns to be right about 2/3 of agent pairs
+    def d_weights_by_rollout(max_accuracy):
+        venv = edrd_env(team_env_factory, learning_rate=3e-3)
+        callback = EDRDCallback(n_updates=20, batch_size=64, max_accuracy=max_accuracy)
+        model = PPO("MlpPolicy", venv, n_steps=16, batch_size=192, n_epochs=1, learning_rate=0.0, seed=0)
+        states, metrics = [], []
+        for _ in range(4):
+            model.learn(16 * 12, callback=callback, reset_num_timesteps=False)
+            states.append({k: v.clone() for k, v in venv.reward_model.discriminators.networks.state_dict().items()})
+            metrics.append(callback.last_metrics)
+        return states, metrics
+
+    states, metrics = d_weights_by_rollout(max_accuracy=0.6)
+    assert metrics[0]["trained"] == 1.0 and metrics[0]["gate_accuracy"] < 0.6  # an untrained D is near chance
+    assert "loss" in metrics[0]
+    later = [m for m in metrics[1:] if m["trained"] == 0.0]
+    assert later and all(m["gate_accuracy"] >= 0.6 and "loss" not in m for m in later)  # accurate enough: skipped
+    i = next(i for i in range(1, 4) if metrics[i]["trained"] == 0.0)
+    assert all(th.equal(states[i - 1][k], states[i][k]) for k in states[i])  # a skipped round leaves D as it was
+    assert "share_entropy" in metrics[i]  # the shares are still logged
+    _, ungated = d_weights_by_rollout(max_accuracy=None)
+    assert all("loss" in m and "gate_accuracy" not in m for m in ungated)
+    with pytest.raises(ValueError, match="max_accuracy must be in"):
+        EDRDCallback(max_accuracy=0.5)
+
+
 def test_works_below_vecnormalize(team_env_factory):
     venv = VecNormalize(edrd_env(team_env_factory))
     model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, seed=0)

@@ -167,18 +167,28 @@ class EDRDRewardModel:
         return stats
 
     # -- trained by the callback -------------------------------------------------------------------
-    def train(self, n_updates: int, batch_size: int) -> Dict[str, float]:
+    def train(self, n_updates: int, batch_size: int, max_accuracy: Optional[float] = None) -> Dict[str, float]:
         """
         ``n_updates`` minibatch steps per agent type on the stored pairs (label 0) against expert
         pairs (label 1); then clear the stored pairs. Returns the mean metrics (``<name>/<type>``
         per type too when agents are heterogeneous).
+
+        With ``max_accuracy``, a type's D first scores a batch of the new pairs and a batch of expert pairs, and
+        is only trained if its accuracy there (the mean of its agent and expert accuracy) is below
+        ``max_accuracy``: D is kept just good enough to tell the team from the expert, instead of growing ever surer
+        of it. Adds ``gate_accuracy`` (that accuracy) and ``trained`` (the fraction of types trained).
         """
         per_type: List[Dict[str, Any]] = []
+        gate: List[float] = []
         for type_id, type_name in enumerate(self.layout.type_names):
             agent_rows = self.pairs.rows_of_type(type_id)
             if len(agent_rows) == 0:
                 continue
             expert = self.expert_pairs[type_id]
+            if max_accuracy is not None:
+                gate.append(self._accuracy(type_id, agent_rows, batch_size))
+                if gate[-1] >= max_accuracy:
+                    continue
             sums: Dict[str, float] = defaultdict(float)
             for _ in range(n_updates):
                 a_idx = self.rng.choice(agent_rows, size=min(batch_size, len(agent_rows)), replace=False)
@@ -192,7 +202,21 @@ class EDRDRewardModel:
             if sums:
                 per_type.append({**sums, "_type": type_name})
         self.pairs.clear()
-        return _merge_type_metrics(per_type)
+        metrics = _merge_type_metrics(per_type)
+        if gate:
+            metrics.update(gate_accuracy=float(np.mean(gate)), trained=len(per_type) / len(gate))
+        return metrics
+
+    def _accuracy(self, type_id: int, agent_rows: np.ndarray, batch_size: int) -> float:
+        """D's accuracy on a batch of the stored pairs of one type (D < 0.5) and a batch of its expert pairs
+        (D > 0.5), the mean of the two, before any training on them."""
+        expert = self.expert_pairs[type_id]
+        a_idx = self.rng.choice(agent_rows, size=min(batch_size, len(agent_rows)), replace=False)
+        e_idx = self.rng.integers(0, len(expert["obs"]), size=batch_size)
+        batch = self.pairs.get(a_idx)
+        d_agent = self.discriminators.predict_proba(batch["obs"], batch["actions"], np.full(len(a_idx), type_id))
+        d_expert = self.discriminators.predict_proba(expert["obs"][e_idx], expert["actions"][e_idx], np.full(batch_size, type_id))
+        return 0.5 * (float(np.mean(d_agent < 0.5)) + float(np.mean(d_expert > 0.5)))
 
     def set_learning_rate(self, learning_rate: float) -> None:
         self.discriminators.set_learning_rate(learning_rate)

@@ -26,6 +26,9 @@ class EDRDCallback(BaseCallback):
     :param train_every: train every that many rollouts (pairs accumulate in between)
     :param train_until: stop training the discriminators once the model has this many timesteps (``None``:
         never); from then on D, and so how the shares respond to the policy, stays as it was
+    :param max_accuracy: skip a round's training while D already tells the rollout's pairs from the expert's with
+        this accuracy (``None``: always train); D resumes training when the policy starts to fool it. Logs
+        ``edrd/gate_accuracy`` and ``edrd/trained``. See :meth:`~edrd_sb3.core.reward_model.EDRDRewardModel.train`
     :param save_path: where to save the reward model at the end of training (``None``: don't)
     :param verbose: 1 to print a line per training round
     """
@@ -37,6 +40,7 @@ class EDRDCallback(BaseCallback):
         learning_rate: Optional[float] = None,
         train_every: int = 1,
         train_until: Optional[int] = None,
+        max_accuracy: Optional[float] = None,
         save_path: Optional[str] = None,
         verbose: int = 0,
     ):
@@ -45,11 +49,14 @@ class EDRDCallback(BaseCallback):
             raise ValueError("n_updates must be >= 0, batch_size >= 1 and train_every >= 1.")
         if train_until is not None and (isinstance(train_until, bool) or not isinstance(train_until, int) or train_until < 0):
             raise ValueError(f"train_until must be a number of timesteps >= 0 or None (never stop), got {train_until!r}.")
+        if max_accuracy is not None and not 0.5 < max_accuracy <= 1.0:
+            raise ValueError(f"max_accuracy must be in (0.5, 1] (chance is 0.5) or None (always train), got {max_accuracy!r}.")
         self.n_updates = n_updates
         self.batch_size = batch_size
         self.learning_rate = learning_rate
         self.train_every = train_every
         self.train_until = train_until
+        self.max_accuracy = max_accuracy
         self.save_path = save_path
         self.reward_model: Optional[EDRDRewardModel] = None
         self.n_rollouts = 0
@@ -86,7 +93,7 @@ class EDRDCallback(BaseCallback):
             self.reward_model.pairs.clear()  # the rollout that reached train_until
             metrics = {}
         else:
-            metrics = self.reward_model.train(self.n_updates, self.batch_size)
+            metrics = self.reward_model.train(self.n_updates, self.batch_size, self.max_accuracy)
         metrics.update(self.reward_model.pop_share_statistics())
         for key, value in metrics.items():
             self.logger.record(f"edrd/{key}", value)

@@ -41,7 +41,7 @@ ZOO_KEYS = (
 EDRD_WRAPPER_KEYS = ("mode", "sign_aware", "bonus_coef", "team_reduction", "uniform_mix", "dead_shares")
 _DISCRIMINATOR_KEYS = ("net_arch", "learning_rate", "loss", "max_grad_norm", "grad_penalty", "label_smoothing", "min_feature_std")
 EDRD_MODEL_KEYS = _DISCRIMINATOR_KEYS + ("buffer_size", "dead_expert_pairs")
-EDRD_CALLBACK_KEYS = ("n_updates", "batch_size", "train_every", "train_until")
+EDRD_CALLBACK_KEYS = ("n_updates", "batch_size", "train_every", "train_until", "max_accuracy")
 # Keys of the ``edrd:`` block that name one of a few choices: checked when the config is read, before any
 # demonstrations are collected.
 EDRD_CHOICES = {"mode": REWARD_MODES, "loss": LOSSES, "dead_expert_pairs": DEAD_EXPERT_PAIRS}
