@@ -98,8 +98,12 @@ def load_scores(folder: str) -> List[Dict[str, Any]]:
     path = RunPaths(folder, "").checkpoint_scores
     if not os.path.isfile(path):
         return []
-    with open(path, encoding="utf-8") as f:
-        return json.load(f)["snapshots"]
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)["snapshots"]
+    except (ValueError, KeyError, TypeError) as err:
+        raise SystemExit(f"{path} is not a {SCORES_FILE} this script wrote ({err!r}); delete it, or pass --rescore to "
+                         "play every snapshot again and write it anew.") from None
 
 
 def cached(records: Sequence[Dict[str, Any]], label: str, root: str, n_episodes: int) -> Optional[Dict[str, Any]]:

@@ -102,6 +102,11 @@ def test_checkpoint_scores_scores_every_snapshot_on_the_held_out_maps(tmp_path):
     # the scores are kept: a second call plays nothing and prints the same table; --rescore plays them all again
     again = run_script("checkpoint_scores.py", str(tmp_path), "-n", "3")
     assert "scored " not in again and [line for line in again.splitlines() if line.startswith("|")] == table
+    kept = next(tmp_path.glob("ppo/*/checkpoint_scores.json"))
+    kept.write_text('{"snapshots": [')  # a damaged file: a line that says what to do, not a JSON traceback
+    bad = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "checkpoint_scores.py"), str(tmp_path), "-n", "3"],
+                         env=ENV, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert bad.returncode != 0 and "delete it, or pass --rescore" in bad.stderr and "Traceback" not in bad.stderr
     assert run_script("checkpoint_scores.py", str(tmp_path), "-n", "3", "--rescore").count("scored ") == len(rows)
     # a metric the env does not report ends with a line that says what to do
     bad = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "checkpoint_scores.py"), str(tmp_path), "-n", "1",
