@@ -82,6 +82,8 @@ def test_code_in_overrides_is_rejected(text):
         ("edrd.dead_expert_pairs:train", r"edrd.dead_expert_pairs.*'keep', 'drop', 'normalise_only', 'train_only'"),
         ("edrd.loss:mse", r"edrd.loss.*'least_squares', 'bce'"),
         ("edrd.mode:teams", r"edrd.mode.*'edrd', 'team'"),
+        ("edrd.learning_rate:exp_1e-3", "edrd.learning_rate.*lin_3e-4"),
+        ("edrd.learning_rate:lin_fast", "after lin_ is not a number"),
     ],
 )
 def test_strings_that_parse_are_still_checked(override, match):
@@ -117,6 +119,15 @@ def test_literals_schedules_and_activation_names():
     zoo_edrd = hp.load_hyperparams("ppo", "spread")["edrd"]
     assert params["edrd"] == {**zoo_edrd, "bonus_coef": 0.5} and zoo_edrd["n_updates"] == 20  # the rest of the block kept
     assert hp.normalize_kwargs(params) == {"norm_obs": True, "norm_reward": False, "gamma": params["gamma"]}
+
+
+def test_a_discriminator_learning_rate_schedule_builds_d_with_its_start_and_hands_it_to_the_callback():
+    params = hp.load_hyperparams("ppo", "spread", overrides=hp.parse_overrides(["edrd.learning_rate:lin_1e-3"]))
+    _, model_kwargs, callback_kwargs = hp.split_edrd(params)
+    assert model_kwargs["learning_rate"] == pytest.approx(1e-3)
+    assert callback_kwargs["learning_rate"](0.5) == pytest.approx(5e-4)
+    _, model_kwargs, callback_kwargs = hp.split_edrd(hp.load_hyperparams("ppo", "spread"))
+    assert "learning_rate" not in callback_kwargs and isinstance(model_kwargs["learning_rate"], float)  # D keeps its own
 
 
 def test_precedence_zoo_then_conf_file_then_command_line(tmp_path):

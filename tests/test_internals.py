@@ -67,6 +67,17 @@ def test_ppo_critic():
     assert model.policy.action_net not in critic
 
 
+def test_progress_remaining_is_what_sb3_schedules_read():
+    venv, _ = make_vec_env("spread", n_envs=1, seed=0)
+    seen = []
+    model = PPO("MlpPolicy", venv, n_steps=8, batch_size=24, n_epochs=1, device="cpu",
+                learning_rate=lambda progress: seen.append(progress) or 3e-4)
+    model.learn(4 * 8 * 3)
+    assert internals.progress_remaining(model) == seen[-1] < 1.0  # the value the model's last update used
+    with pytest.raises(internals.DependencyInternalsError, match="_current_progress_remaining"):
+        internals.progress_remaining(object())
+
+
 def test_recurrent_ppo_state_shape_and_critic():
     venv, _ = make_vec_env("spread", n_envs=2, seed=0)
     model = RecurrentPPO("MlpLstmPolicy", venv, n_steps=4, policy_kwargs=dict(lstm_hidden_size=8), device="cpu")

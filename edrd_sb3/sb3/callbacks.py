@@ -1,10 +1,11 @@
 """SB3 callbacks: ``EDRDCallback`` trains the reward model of the env's EDRD wrapper."""
 
-from typing import Dict, Optional
+from typing import Callable, Dict, Optional, Union
 
 from stable_baselines3.common.callbacks import BaseCallback
 
 from edrd_sb3.core.reward_model import EDRDRewardModel
+from edrd_sb3.sb3.internals import progress_remaining
 from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper
 from edrd_sb3.sb3.vec_env import find_wrapper
 
@@ -22,7 +23,9 @@ class EDRDCallback(BaseCallback):
 
     :param n_updates: discriminator steps per agent type per rollout
     :param batch_size: agent pairs and expert pairs per step (each)
-    :param learning_rate: discriminator learning rate (``None``: keep the reward model's own)
+    :param learning_rate: discriminator learning rate (``None``: keep the reward model's own), or a schedule of
+        SB3's ``progress_remaining`` (1 -> 0), e.g. ``LinearSchedule(1e-3, 0, 1)``, applied before every training
+        round and logged as ``edrd/learning_rate``
     :param train_every: train every that many rollouts (pairs accumulate in between)
     :param train_until: stop training the discriminators once the model has this many timesteps (``None``:
         never); from then on D, and so how the shares respond to the policy, stays as it was
@@ -37,7 +40,7 @@ class EDRDCallback(BaseCallback):
         self,
         n_updates: int = 5,
         batch_size: int = 256,
-        learning_rate: Optional[float] = None,
+        learning_rate: Union[None, float, Callable[[float], float]] = None,
         train_every: int = 1,
         train_until: Optional[int] = None,
         max_accuracy: Optional[float] = None,
@@ -70,7 +73,7 @@ class EDRDCallback(BaseCallback):
                 "the model: venv = EDRDRewardWrapper(venv, demonstrations) (below VecNormalize, if any)."
             )
         self.reward_model = wrapper.reward_model if wrapper.uses_discriminator else None
-        if self.reward_model is not None and self.learning_rate is not None:
+        if self.reward_model is not None and self.learning_rate is not None and not callable(self.learning_rate):
             self.reward_model.set_learning_rate(self.learning_rate)
 
     @property
@@ -93,7 +96,13 @@ class EDRDCallback(BaseCallback):
             self.reward_model.pairs.clear()  # the rollout that reached train_until
             metrics = {}
         else:
+            learning_rate = None
+            if callable(self.learning_rate):
+                learning_rate = float(self.learning_rate(progress_remaining(self.model)))
+                self.reward_model.set_learning_rate(learning_rate)
             metrics = self.reward_model.train(self.n_updates, self.batch_size, self.max_accuracy)
+            if learning_rate is not None:
+                metrics["learning_rate"] = learning_rate
         metrics.update(self.reward_model.pop_share_statistics())
         for key, value in metrics.items():
             self.logger.record(f"edrd/{key}", value)

@@ -187,6 +187,11 @@ def lstm_state_shape(policy: th.nn.Module) -> Tuple[int, int, int]:
     return int(n_layers), int(n_envs), int(hidden)
 
 
+def progress_remaining(model: Any) -> float:
+    """SB3's ``progress_remaining`` of a model in ``learn`` (1 at the start, 0 at the end): what its schedules read."""
+    return float(_attr(model, "_current_progress_remaining"))
+
+
 def critic_modules(policy: th.nn.Module) -> List[th.nn.Module]:
     """The value-function parts of an SB3 actor-critic policy (PPO, A2C, RecurrentPPO)."""
     names = ("value_net", "lstm_critic", "critic", "vf_features_extractor")

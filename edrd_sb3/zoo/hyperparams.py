@@ -264,6 +264,9 @@ def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
         if bad:
             raise HyperparameterError(f"Unknown {block} settings {bad}. Valid {block} keys: {', '.join(sorted(defaults))}.")
         for key, value in hyperparams.get(block, {}).items():
+            if (block, key) == ("edrd", "learning_rate") and isinstance(value, str):
+                schedule("edrd.learning_rate", value)  # lin_<x>: D's learning rate decays with the policy's progress
+                continue
             expected = value_kind(defaults[key])
             if expected is not None and value_kind(value) != expected:
                 raise HyperparameterError(
@@ -397,11 +400,15 @@ def normalize_kwargs(hyperparams: Mapping[str, Any]) -> Optional[Dict[str, Any]]
 
 
 def split_edrd(hyperparams: Mapping[str, Any]) -> Tuple[Dict[str, Any], Dict[str, Any], Dict[str, Any]]:
-    """The ``edrd`` block split into (wrapper kwargs incl. ``mode``, reward-model kwargs, callback kwargs)."""
+    """The ``edrd`` block split into (wrapper kwargs incl. ``mode``, reward-model kwargs, callback kwargs).
+    A ``learning_rate: lin_<x>`` builds D with ``x`` and hands the schedule to the callback."""
     block = {**EDRD_DEFAULTS, **(hyperparams.get("edrd") or {})}
     wrapper = {k: block[k] for k in EDRD_WRAPPER_KEYS}
     reward_model = {k: block[k] for k in EDRD_MODEL_KEYS}
     callback = {k: block[k] for k in EDRD_CALLBACK_KEYS}
+    if isinstance(block["learning_rate"], str):
+        callback["learning_rate"] = schedule("edrd.learning_rate", block["learning_rate"])
+        reward_model["learning_rate"] = float(callback["learning_rate"](1.0))
     return wrapper, reward_model, callback
 
 
