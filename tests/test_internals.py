@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 from sb3_contrib import RecurrentPPO
 from stable_baselines3 import PPO
+from stable_baselines3.common.callbacks import BaseCallback
 
 from edrd_sb3 import PettingZooVecEnv, make_vec_env
 from edrd_sb3.sb3 import internals
@@ -68,13 +69,25 @@ def test_ppo_critic():
 
 
 def test_progress_remaining_is_what_sb3_schedules_read():
-    venv, _ = make_vec_env("spread", n_envs=1, seed=0)
-    seen = []
+    class AtRolloutEnd(BaseCallback):
+        def __init__(self):
+            super().__init__()
+            self.progress = []
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:
+            self.progress.append(internals.progress_remaining(self.model))
+
+    venv, _ = make_vec_env("spread", n_envs=1, seed=0)  # 3 slots: 24 timesteps per rollout
+    seen, probe = [], AtRolloutEnd()
     model = PPO("MlpPolicy", venv, n_steps=8, batch_size=24, n_epochs=1, device="cpu",
                 learning_rate=lambda progress: seen.append(progress) or 3e-4)
-    model.learn(4 * 8 * 3)
-    assert internals.progress_remaining(model) == seen[-1] < 1.0  # the value the model's last update used
-    with pytest.raises(internals.DependencyInternalsError, match="_current_progress_remaining"):
+    model.learn(24 * 4, callback=probe)
+    assert probe.progress == pytest.approx([0.75, 0.5, 0.25, 0.0])
+    assert sorted(set(seen[1:]), reverse=True) == probe.progress  # what each update's schedule read (after setup's 1)
+    with pytest.raises(internals.DependencyInternalsError, match="num_timesteps"):
         internals.progress_remaining(object())
 
 

@@ -263,18 +263,28 @@ def test_max_accuracy_trains_d_only_while_it_cannot_yet_tell_the_team_from_the_e
 
 
 def test_a_learning_rate_schedule_sets_d_s_rate_before_every_round(team_env_factory):
+    class RatesAfterEachRound(BaseCallback):
+        def __init__(self, edrd_callback):
+            super().__init__()
+            self.edrd_callback, self.rates = edrd_callback, []
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:  # runs after EDRDCallback's round
+            rate = self.edrd_callback.last_metrics["learning_rate"]
+            assert self.training_env.reward_model.discriminators.optimizer.param_groups[0]["lr"] == rate
+            self.rates.append(rate)
+
     venv = edrd_env(team_env_factory)
     callback = EDRDCallback(n_updates=1, batch_size=16, learning_rate=lambda progress: 1e-3 * progress)
+    probe = RatesAfterEachRound(callback)
     model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, seed=0)  # 96 timesteps per rollout
-    rates = []
-    for _ in range(3):
-        model.learn(96 * 3, callback=callback, reset_num_timesteps=False)
-        optimizer_rate = venv.reward_model.discriminators.optimizer.param_groups[0]["lr"]
-        rates.append(callback.last_metrics["learning_rate"])
-        assert optimizer_rate == rates[-1]
-    # the model's own progress_remaining, which a learn call with reset_num_timesteps=False (a resumed run) continues
-    assert rates[0] == pytest.approx(1e-3 / 3)  # the call's last round: 2 of its 3 rollouts done, progress 1/3
-    assert rates[0] > rates[1] > rates[2] > 0
+    model.learn(96 * 3, callback=[callback, probe])
+    # the progress the policy update right after the round reads: 1/3 of the run left after the first of 3 rollouts
+    assert probe.rates == pytest.approx([2e-3 / 3, 1e-3 / 3, 0.0])
+    model.learn(96 * 3, callback=[callback, probe], reset_num_timesteps=False)  # continued, as a resumed run is
+    assert probe.rates[3:] == pytest.approx([1e-3 / 3, 1e-3 / 6, 0.0])  # 4, 5, 6 of 6 rollouts
 
 
 def test_works_below_vecnormalize(team_env_factory):

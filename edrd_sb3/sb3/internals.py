@@ -188,8 +188,9 @@ def lstm_state_shape(policy: th.nn.Module) -> Tuple[int, int, int]:
 
 
 def progress_remaining(model: Any) -> float:
-    """SB3's ``progress_remaining`` of a model in ``learn`` (1 at the start, 0 at the end): what its schedules read."""
-    return float(_attr(model, "_current_progress_remaining"))
+    """SB3's ``progress_remaining`` of a model in ``learn`` (1 at the start, 0 at the end) as of its timesteps now:
+    at a rollout's end, the value the policy update that follows will read (SB3 stores it only after the callbacks)."""
+    return 1.0 - float(_attr(model, "num_timesteps")) / float(_attr(model, "_total_timesteps"))
 
 
 def critic_modules(policy: th.nn.Module) -> List[th.nn.Module]:
