@@ -5,6 +5,7 @@ import torch as th
 import yaml
 from stable_baselines3.common.utils import LinearSchedule
 
+from edrd_sb3 import EDRDCallback
 from edrd_sb3.zoo import hyperparams as hp
 
 
@@ -83,6 +84,10 @@ def test_code_in_overrides_is_rejected(text):
         ("edrd.loss:mse", r"edrd.loss.*'least_squares', 'bce'"),
         ("edrd.mode:teams", r"edrd.mode.*'edrd', 'team'"),
         ("edrd.learning_rate:exp_1e-3", "edrd.learning_rate.*lin_3e-4"),
+        # the stop rules of D's training are checked before any demonstrations are collected, too
+        ("edrd.train_until:1000.5", "edrd.train_until must be a whole number"),
+        ("edrd.max_accuracy:high", r"edrd.max_accuracy must be in \(0.5, 1\]"),
+        ("edrd.max_accuracy:0.3", r"edrd.max_accuracy must be in \(0.5, 1\]"),
         ("edrd.learning_rate:lin_fast", "after lin_ is not a number"),
     ],
 )
@@ -119,6 +124,12 @@ def test_literals_schedules_and_activation_names():
     zoo_edrd = hp.load_hyperparams("ppo", "spread")["edrd"]
     assert params["edrd"] == {**zoo_edrd, "bonus_coef": 0.5} and zoo_edrd["n_updates"] == 20  # the rest of the block kept
     assert hp.normalize_kwargs(params) == {"norm_obs": True, "norm_reward": False, "gamma": params["gamma"]}
+
+
+def test_a_whole_float_train_until_is_a_number_of_timesteps():
+    params = hp.load_hyperparams("ppo", "spread", overrides=hp.parse_overrides(["edrd.train_until:2.5e6"]))
+    _, _, callback_kwargs = hp.split_edrd(params)
+    assert EDRDCallback(**callback_kwargs).train_until == 2_500_000
 
 
 def test_a_discriminator_learning_rate_schedule_builds_d_with_its_start_and_hands_it_to_the_callback():

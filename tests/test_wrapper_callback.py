@@ -231,7 +231,7 @@ def test_train_until_freezes_the_discriminator_and_keeps_logging_the_shares(team
     trained, _, pair_counts = discriminator_after(train_until=None, rollouts=4)
     assert not all(th.equal(trained[1][k], trained[4][k]) for k in trained[1])
     assert pair_counts == [96] * 4
-    with pytest.raises(ValueError, match="train_until must be a number of timesteps"):
+    with pytest.raises(ValueError, match="train_until must be a whole number of timesteps"):
         EDRDCallback(train_until=-1)
 
 
@@ -246,17 +246,25 @@ def test_max_accuracy_trains_d_only_while_it_cannot_yet_tell_the_team_from_the_e
             model.learn(16 * 12, callback=callback, reset_num_timesteps=False)
             states.append({k: v.clone() for k, v in venv.reward_model.discriminators.networks.state_dict().items()})
             metrics.append(callback.last_metrics)
-        return states, metrics
+        return states, metrics, callback, venv
 
-    states, metrics = d_weights_by_rollout(max_accuracy=0.6)
+    states, metrics, callback, venv = d_weights_by_rollout(max_accuracy=0.6)
     assert metrics[0]["trained"] == 1.0 and metrics[0]["gate_accuracy"] < 0.6  # an untrained D is near chance
     assert "loss" in metrics[0]
     later = [m for m in metrics[1:] if m["trained"] == 0.0]
-    assert later and all(m["gate_accuracy"] >= 0.6 and "loss" not in m for m in later)  # accurate enough: skipped
+    assert later and all("loss" not in m for m in later)  # accurate enough: skipped
     i = next(i for i in range(1, 4) if metrics[i]["trained"] == 0.0)
     assert all(th.equal(states[i - 1][k], states[i][k]) for k in states[i])  # a skipped round leaves D as it was
     assert "share_entropy" in metrics[i]  # the shares are still logged
-    _, ungated = d_weights_by_rollout(max_accuracy=None)
+    # a D that no longer tells them apart (here: D = 0.5 everywhere, output layer zeroed) trains again
+    output_layer = [layer for layer in venv.reward_model.discriminators.networks.modules() if isinstance(layer, th.nn.Linear)][-1]
+    with th.no_grad():
+        output_layer.weight.zero_(), output_layer.bias.zero_()
+    venv.reward_model.discriminators.refresh()
+    callback.model.learn(16 * 12, callback=callback, reset_num_timesteps=False)
+    assert callback.last_metrics["gate_accuracy"] == 0.0 and callback.last_metrics["trained"] == 1.0
+    assert "loss" in callback.last_metrics
+    _, ungated, _, _ = d_weights_by_rollout(max_accuracy=None)
     assert all("loss" in m and "gate_accuracy" not in m for m in ungated)
     with pytest.raises(ValueError, match="max_accuracy must be in"):
         EDRDCallback(max_accuracy=0.5)
@@ -327,6 +335,14 @@ def test_heterogeneous_agents_get_one_discriminator_per_type(tmp_path):
     callback = EDRDCallback(n_updates=2, batch_size=16)
     PPO("MlpPolicy", venv, n_steps=8, batch_size=16, seed=0).learn(32, callback=callback)
     assert "loss/speaker" in callback.last_metrics and "loss/listener" in callback.last_metrics
+    # with the gate, a type D skips keeps its own columns: one gated type does not rename the other's
+    venv.reward_model._accuracy = lambda type_id, rows, batch_size: [0.99, 0.6][type_id]  # speaker, listener
+    callback = EDRDCallback(n_updates=2, batch_size=16, max_accuracy=0.9)
+    PPO("MlpPolicy", venv, n_steps=8, batch_size=16, seed=0).learn(32, callback=callback)
+    m = callback.last_metrics
+    assert "loss/speaker" not in m and m["loss"] == m["loss/listener"]
+    assert (m["trained/speaker"], m["trained/listener"], m["trained"]) == (0.0, 1.0, 0.5)
+    assert (m["gate_accuracy/speaker"], m["gate_accuracy/listener"]) == (0.99, 0.6)
 
 
 def test_mismatched_demos_are_rejected(team_env_factory):

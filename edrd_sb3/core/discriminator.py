@@ -33,6 +33,14 @@ def action_features(actions: np.ndarray, action_space: spaces.Space) -> np.ndarr
     raise TypeError(f"Unsupported action space {action_space} for the discriminator.")
 
 
+def accuracies(d_agent: np.ndarray, d_expert: np.ndarray) -> Dict[str, float]:
+    """How often D calls an agent pair an agent's (``D < 0.5``) and an expert pair the expert's (``D > 0.5``)."""
+    return {
+        "expert_accuracy": float(np.mean(np.asarray(d_expert) > 0.5)),
+        "agent_accuracy": float(np.mean(np.asarray(d_agent) < 0.5)),
+    }
+
+
 def feature_statistics(features: np.ndarray, min_std: float) -> Dict[str, np.ndarray]:
     """Mean and std (floored at ``min_std``: DiscriminatorSet's ``min_feature_std``) of expert features, used to
     normalise every discriminator input."""
@@ -210,14 +218,13 @@ class DiscriminatorSet:
         self.optimizer.step()
         self._numpy_weights = None
         with th.no_grad():
-            d_agent, d_expert = th.sigmoid(agent_logits), th.sigmoid(expert_logits)
+            d_agent, d_expert = th.sigmoid(agent_logits).cpu().numpy(), th.sigmoid(expert_logits).cpu().numpy()
         return {
             "loss": float(loss.item()),
             "grad_penalty": float(penalty.item()),
-            "expert_accuracy": float((d_expert > 0.5).float().mean().item()),
-            "agent_accuracy": float((d_agent < 0.5).float().mean().item()),
-            "d_expert": float(d_expert.mean().item()),
-            "d_agent": float(d_agent.mean().item()),
+            **accuracies(d_agent, d_expert),
+            "d_expert": float(d_expert.mean()),
+            "d_agent": float(d_agent.mean()),
         }
 
     @staticmethod

@@ -1,18 +1,19 @@
 """``EDRDRewardModel``: the one owner of the discriminators, the expert pairs and the agents' pairs.
 
 The reward wrapper only queries it (:meth:`~EDRDRewardModel.score`, :meth:`~EDRDRewardModel.record`),
-the callback trains it (:meth:`~EDRDRewardModel.train`), snapshots save and load it. Nothing else
-touches the networks, their optimiser or the pair buffer.
+the callback trains it (:meth:`~EDRDRewardModel.train`) or, once D is frozen, turns ``keep_pairs`` off and
+:meth:`~EDRDRewardModel.discard_pairs`; snapshots save and load it. Nothing else touches the networks, their
+optimiser or the pair buffer.
 """
 
 from collections import defaultdict
-from typing import Any, Dict, List, Mapping, Optional, Sequence
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 from gymnasium import spaces
 
 from edrd_sb3.core.decomposition import share_entropy
-from edrd_sb3.core.discriminator import DiscriminatorSet
+from edrd_sb3.core.discriminator import DiscriminatorSet, accuracies
 from edrd_sb3.core.layout import TeamLayout
 from edrd_sb3.core.pair_buffer import PairBuffer
 
@@ -179,44 +180,45 @@ class EDRDRewardModel:
         of it. Adds ``gate_accuracy`` (that accuracy) and ``trained`` (the fraction of types trained).
         """
         per_type: List[Dict[str, Any]] = []
-        gate: List[float] = []
         for type_id, type_name in enumerate(self.layout.type_names):
             agent_rows = self.pairs.rows_of_type(type_id)
             if len(agent_rows) == 0:
                 continue
-            expert = self.expert_pairs[type_id]
+            gate: Dict[str, float] = {}
             if max_accuracy is not None:
-                gate.append(self._accuracy(type_id, agent_rows, batch_size))
-                if gate[-1] >= max_accuracy:
+                gate = {"gate_accuracy": self._accuracy(type_id, agent_rows, batch_size)}
+                gate["trained"] = float(gate["gate_accuracy"] < max_accuracy)
+                if not gate["trained"]:
+                    per_type.append({**gate, "_type": type_name})
                     continue
             sums: Dict[str, float] = defaultdict(float)
             for _ in range(n_updates):
-                a_idx = self.rng.choice(agent_rows, size=min(batch_size, len(agent_rows)), replace=False)
-                e_idx = self.rng.integers(0, len(expert["obs"]), size=batch_size)
-                batch = self.pairs.get(a_idx)
-                step = self.discriminators.train_step(
-                    type_id, batch["obs"], batch["actions"], expert["obs"][e_idx], expert["actions"][e_idx]
-                )
+                agent, expert = self._sample(type_id, agent_rows, batch_size)
+                step = self.discriminators.train_step(type_id, agent["obs"], agent["actions"], expert["obs"], expert["actions"])
                 for key, value in step.items():
                     sums[key] += value / n_updates
-            if sums:
-                per_type.append({**sums, "_type": type_name})
+            per_type.append({**sums, **gate, "_type": type_name})
         self.pairs.clear()
-        metrics = _merge_type_metrics(per_type)
-        if gate:
-            metrics.update(gate_accuracy=float(np.mean(gate)), trained=len(per_type) / len(gate))
-        return metrics
+        return _merge_type_metrics(per_type, several_types=len(self.layout.type_names) > 1)
 
-    def _accuracy(self, type_id: int, agent_rows: np.ndarray, batch_size: int) -> float:
-        """D's accuracy on a batch of the stored pairs of one type (D < 0.5) and a batch of its expert pairs
-        (D > 0.5), the mean of the two, before any training on them."""
+    def discard_pairs(self) -> None:
+        """Drop the stored pairs without training on them (a frozen discriminator)."""
+        self.pairs.clear()
+
+    def _sample(self, type_id: int, agent_rows: np.ndarray, batch_size: int) -> Tuple[Dict[str, np.ndarray], Dict[str, np.ndarray]]:
+        """A minibatch of the stored pairs of one type (``agent_rows``, without replacement) and one of its expert's."""
         expert = self.expert_pairs[type_id]
         a_idx = self.rng.choice(agent_rows, size=min(batch_size, len(agent_rows)), replace=False)
         e_idx = self.rng.integers(0, len(expert["obs"]), size=batch_size)
-        batch = self.pairs.get(a_idx)
-        d_agent = self.discriminators.predict_proba(batch["obs"], batch["actions"], np.full(len(a_idx), type_id))
-        d_expert = self.discriminators.predict_proba(expert["obs"][e_idx], expert["actions"][e_idx], np.full(batch_size, type_id))
-        return 0.5 * (float(np.mean(d_agent < 0.5)) + float(np.mean(d_expert > 0.5)))
+        return self.pairs.get(a_idx), {"obs": expert["obs"][e_idx], "actions": expert["actions"][e_idx]}
+
+    def _accuracy(self, type_id: int, agent_rows: np.ndarray, batch_size: int) -> float:
+        """D's accuracy on a minibatch of the stored pairs of one type and one of its expert pairs: the mean of the
+        two accuracies (a D that calls every pair the agents' scores 0.5), before any training on them."""
+        agent, expert = self._sample(type_id, agent_rows, batch_size)
+        d_agent = self.discriminators.predict_proba(agent["obs"], agent["actions"], np.full(len(agent["obs"]), type_id))
+        d_expert = self.discriminators.predict_proba(expert["obs"], expert["actions"], np.full(len(expert["obs"]), type_id))
+        return float(np.mean(list(accuracies(d_agent, d_expert).values())))
 
     def set_learning_rate(self, learning_rate: float) -> None:
         self.discriminators.set_learning_rate(learning_rate)
@@ -233,12 +235,13 @@ class EDRDRewardModel:
             self.rng.bit_generator.state = extra["rng"]
 
 
-def _merge_type_metrics(per_type: List[Dict[str, Any]]) -> Dict[str, float]:
-    if not per_type:
-        return {}
-    keys = [k for k in per_type[0] if k != "_type"]
-    merged = {k: float(np.mean([m[k] for m in per_type])) for k in keys}
-    if len(per_type) > 1:
-        for m in per_type:
-            merged.update({f"{k}/{m['_type']}": float(m[k]) for k in keys})
+def _merge_type_metrics(per_type: List[Dict[str, Any]], several_types: bool) -> Dict[str, float]:
+    """Each metric's mean over the types that report it, and with several agent types also ``<metric>/<type>``
+    (a type D skipped this round has only its gate metrics, so its other columns stay empty)."""
+    merged: Dict[str, float] = {}
+    keys = list(dict.fromkeys(k for m in per_type for k in m if k != "_type"))
+    for key in keys:
+        merged[key] = float(np.mean([m[key] for m in per_type if key in m]))
+        if several_types:
+            merged.update({f"{key}/{m['_type']}": float(m[key]) for m in per_type if key in m})
     return merged

@@ -1,6 +1,7 @@
 """SB3 callbacks: ``EDRDCallback`` trains the reward model of the env's EDRD wrapper."""
 
-from typing import Callable, Dict, Optional, Union
+import numbers
+from typing import Any, Callable, Dict, Optional, Tuple, Union
 
 from stable_baselines3.common.callbacks import BaseCallback
 
@@ -8,6 +9,20 @@ from edrd_sb3.core.reward_model import EDRDRewardModel
 from edrd_sb3.sb3.internals import progress_remaining
 from edrd_sb3.sb3.reward_wrapper import EDRDRewardWrapper
 from edrd_sb3.sb3.vec_env import find_wrapper
+
+
+def check_stop_rules(train_until: Any, max_accuracy: Any) -> Tuple[Optional[int], Optional[float]]:
+    """``train_until`` as an int (a whole float such as ``2.5e6`` too) and ``max_accuracy`` as a float, or a
+    ``ValueError`` that says what they may be."""
+    if train_until is not None:
+        if isinstance(train_until, bool) or not isinstance(train_until, numbers.Real) or train_until < 0 or train_until != int(train_until):
+            raise ValueError(f"train_until must be a whole number of timesteps >= 0 or None (never stop), got {train_until!r}.")
+        train_until = int(train_until)
+    if max_accuracy is not None:
+        if isinstance(max_accuracy, bool) or not isinstance(max_accuracy, numbers.Real) or not 0.5 < max_accuracy <= 1.0:
+            raise ValueError(f"max_accuracy must be in (0.5, 1] (chance is 0.5) or None (always train), got {max_accuracy!r}.")
+        max_accuracy = float(max_accuracy)
+    return train_until, max_accuracy
 
 
 class EDRDCallback(BaseCallback):
@@ -50,10 +65,7 @@ class EDRDCallback(BaseCallback):
         super().__init__(verbose)
         if n_updates < 0 or batch_size < 1 or train_every < 1:
             raise ValueError("n_updates must be >= 0, batch_size >= 1 and train_every >= 1.")
-        if train_until is not None and (isinstance(train_until, bool) or not isinstance(train_until, int) or train_until < 0):
-            raise ValueError(f"train_until must be a number of timesteps >= 0 or None (never stop), got {train_until!r}.")
-        if max_accuracy is not None and not 0.5 < max_accuracy <= 1.0:
-            raise ValueError(f"max_accuracy must be in (0.5, 1] (chance is 0.5) or None (always train), got {max_accuracy!r}.")
+        train_until, max_accuracy = check_stop_rules(train_until, max_accuracy)
         self.n_updates = n_updates
         self.batch_size = batch_size
         self.learning_rate = learning_rate
@@ -93,7 +105,7 @@ class EDRDCallback(BaseCallback):
         if self.reward_model is None or self.n_rollouts % self.train_every:
             return
         if self.frozen:
-            self.reward_model.pairs.clear()  # the rollout that reached train_until
+            self.reward_model.discard_pairs()  # the rollout that reached train_until
             metrics = {}
         else:
             learning_rate = None

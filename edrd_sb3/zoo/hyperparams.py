@@ -25,7 +25,7 @@ from edrd_sb3.core.discriminator import LOSSES, DiscriminatorSet
 from edrd_sb3.core.reward_model import DEAD_EXPERT_PAIRS, EDRDRewardModel
 from edrd_sb3.sb3 import policies
 from edrd_sb3.sb3.behavior_cloning import behavior_clone
-from edrd_sb3.sb3.callbacks import EDRDCallback
+from edrd_sb3.sb3.callbacks import EDRDCallback, check_stop_rules
 from edrd_sb3.sb3.reward_wrapper import REWARD_MODES, EDRDRewardWrapper
 from edrd_sb3.zoo.errors import ConfigurationError
 from edrd_sb3.zoo.parsing import parse_key_values, parse_literal, read_yaml_mapping
@@ -276,6 +276,11 @@ def validate(algo: str, hyperparams: Mapping[str, Any]) -> None:
         value = hyperparams.get("edrd", {}).get(key, EDRD_DEFAULTS[key])
         if value not in choices:
             raise HyperparameterError(f"Unknown `edrd.{key}` {value!r}; choose one of {choices}.")
+    edrd = {**EDRD_DEFAULTS, **hyperparams.get("edrd", {})}
+    try:  # checked now, not after the demonstrations are collected
+        check_stop_rules(edrd["train_until"], edrd["max_accuracy"])
+    except ValueError as err:
+        raise HyperparameterError(f"edrd.{err}") from None
     chunk_length = hyperparams.get("chunk_length", 0)
     if chunk_length != CHUNK_ROLLOUT and (isinstance(chunk_length, bool) or not isinstance(chunk_length, int) or chunk_length < 0):
         raise HyperparameterError(f"`chunk_length` must be a number of steps (0: whole episodes) or {CHUNK_ROLLOUT!r}, got {chunk_length!r}.")
