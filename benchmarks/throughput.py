@@ -67,6 +67,8 @@ def build(env: str, mode: str, algo: str, n_envs: int, n_steps: int, demos, seed
         chunk_training_sequences(model, chunk_length)
     if lstm_loop:  # sb3-contrib's training pass: one LSTM call per step wherever an episode starts inside a sequence
         model.policy._process_sequence = RecurrentActorCriticPolicy._process_sequence
+        if hasattr(model.rollout_buffer, "cut_padding_starts"):
+            model.rollout_buffer.cut_padding_starts = False  # the sequences sb3-contrib's own policy gets
     return model, EDRDCallback()
 
 

@@ -32,7 +32,8 @@ def recompute(model, batch_size=64):
                     (values.flatten()[mask] - data.old_values[mask]).abs().max().item())
         n_seq = data.lstm_states.pi[0].shape[1]
         length = data.mask.numel() // n_seq
-        inside = data.episode_starts.reshape(n_seq, length)[:, 1:].sum().item()
+        real = data.mask.reshape(n_seq, length)[:, 1:] > 1e-8  # not the starts cut_padding marks in the padding
+        inside = data.episode_starts.reshape(n_seq, length)[:, 1:][real].sum().item()
         out.append((error, length, inside))
     return out
 
@@ -193,6 +194,15 @@ def test_the_padding_of_partial_rows_is_cut_into_pieces_no_longer_than_the_real_
     assert cut.reshape(2, 6).tolist() == [[1, 0, 0, 1, 0, 0], [1, 0, 1, 0, 0, 1]]  # real starts kept, padding in 3s
     holes = th.tensor([[1, 0, 1, 1, 1, 1], [1, 1, 1, 1, 1, 1]], dtype=th.float32).flatten()
     assert th.equal(cut_padding(starts, holes, n_seq=2), starts)  # not sb3-contrib's end padding: left alone
+
+
+def test_the_padding_is_cut_for_the_one_call_pass_only():
+    # sb3-contrib's own policy runs any sequence with a start inside step by step: padding starts would slow it down
+    def padding_starts(model):
+        return sum(int(data.episode_starts[data.mask <= 1e-8].sum().item()) for data in model.rollout_buffer.get(64))
+
+    assert padding_starts(fresh_rollout(64)) == 0  # stock MlpLstmPolicy
+    assert padding_starts(masked_rollout(64, one_call=True)) > 0  # SegmentedSequencesMixin
 
 
 def test_whole_rows_of_a_minibatch_that_starts_inside_a_row_still_run_in_one_call(monkeypatch):

@@ -35,6 +35,9 @@ class ChunkedSequencesMixin:
     """
 
     chunk_length: int = 0  # 0: sb3-contrib's sequences (episodes, cut at rollout and minibatch ends)
+    # mark the padding as episode starts (cut_padding): for SegmentedSequencesMixin's one call only; sb3-contrib's
+    # own pass would run every sequence with such a start step by step
+    cut_padding_starts: bool = False
 
     def _get_samples(self, batch_inds: np.ndarray, env_change: np.ndarray, *args: Any, **kwargs: Any) -> Any:
         if self.chunk_length <= 0:
@@ -50,7 +53,9 @@ class ChunkedSequencesMixin:
             self.episode_starts = episode_starts
         # ... and the policy resets the LSTM states at the episode starts inside them
         starts = self.pad_and_flatten(episode_starts[batch_inds])  # type: ignore[attr-defined]
-        return samples._replace(episode_starts=cut_padding(starts, samples.mask, samples.lstm_states.pi[0].shape[1]))
+        if self.cut_padding_starts:
+            starts = cut_padding(starts, samples.mask, samples.lstm_states.pi[0].shape[1])
+        return samples._replace(episode_starts=starts)
 
 
 def cut_padding(episode_starts: th.Tensor, mask: th.Tensor, n_seq: int) -> th.Tensor:
@@ -89,7 +94,8 @@ def chunk_training_sequences(model: Any, chunk_length: int) -> None:
     """
     Give a RecurrentPPO model a rollout buffer that cuts its training sequences every ``chunk_length``
     steps (:class:`ChunkedSequencesMixin`; 0 keeps sb3-contrib's). The buffer is not saved with the
-    model: call this again after ``RecurrentPPO.load``. Call it before ``learn``, not during a rollout.
+    model: call this again after ``RecurrentPPO.load``. Call it before ``learn``, not during a rollout; the
+    padding of partial sequences is marked as episode starts for :class:`SegmentedSequencesMixin` policies only.
     """
     if chunk_length < 0:
         raise ValueError(f"chunk_length must be >= 0, got {chunk_length}.")
@@ -112,6 +118,7 @@ def chunk_training_sequences(model: Any, chunk_length: int) -> None:
         )
         model.rollout_buffer = buffer
     buffer.chunk_length = int(chunk_length)
+    buffer.cut_padding_starts = isinstance(model.policy, SegmentedSequencesMixin)
 
 
 def segmented_lstm_outputs(
