@@ -59,12 +59,12 @@ def pick_metric(results: Dict[str, np.ndarray], metric: Optional[str]) -> str:
 
 
 def snapshots(
-    paths: RunPaths, with_best: bool, archived: Sequence[Dict[str, Any]] = ()
+    paths: RunPaths, with_best: bool, kept: Sequence[Dict[str, Any]] = ()
 ) -> List[Tuple[str, Optional[int], str, List[str], Optional[str]]]:
     """(label, timesteps or None, run folder, the ``evaluate`` flags that load it, the model file) of every
     checkpoint, then best, then final; a continued run's checkpoints come from every part of its history
-    (:meth:`RunPaths.chain`), a later part's where two saved the same timestep. A run without models (an archive)
-    gives the ``archived`` score records instead (model file ``None``)."""
+    (:meth:`RunPaths.chain`), a later part's where two saved the same timestep. Snapshots whose model is gone (an
+    archive keeps no models) come from the ``kept`` score records instead (model file ``None``)."""
     by_steps = {}
     for root in paths.chain():
         for path in RunPaths(root, paths.env).checkpoints():
@@ -75,15 +75,11 @@ def snapshots(
         found.append(("best_model.zip", None, paths.root, ["--load-best"], paths.best_model))
     if os.path.isfile(paths.final_model):
         found.append(("final model", None, paths.root, [], paths.final_model))
-    if not found and archived:
-        parent = os.path.dirname(paths.root)
-        order = {"best_model.zip": 1, "final model": 2}
-        kept = [r for r in archived if with_best or r["label"] != "best_model.zip"]
-        kept.sort(key=lambda r: (order.get(r["label"], 0), r["steps"] or 0))
-        found = [(r["label"], r["steps"], os.path.join(parent, r["part"]), [], None) for r in kept]
-    if not found:
-        raise SystemExit(f"{paths.root} holds no checkpoints, no final model and no {SCORES_FILE} (`benchmark archive` "
-                         "keeps no models; point this at the run's own folder, and train with --save-freq N for checkpoints).")
+    parent, live = os.path.dirname(paths.root), {label for label, *_ in found}
+    found += [(r["label"], r["steps"], os.path.join(parent, r["part"]), [], None) for r in kept
+              if r["label"] not in live and (with_best or r["label"] != "best_model.zip")]
+    order = {"best_model.zip": 1, "final model": 2}
+    found.sort(key=lambda snapshot: (order.get(snapshot[0], 0), snapshot[1] or 0))
     return found
 
 
@@ -94,7 +90,17 @@ def snapshot_stamp(model_file: str) -> Dict[str, int]:
 
 
 def load_scores(folder: str) -> List[Dict[str, Any]]:
-    """The records of :data:`SCORES_FILE` in ``folder`` (none if it has no such file)."""
+    """The records of :data:`SCORES_FILE` in ``folder`` and in the earlier parts of its history (none without such
+    files); where two parts kept the same snapshot, the later part's."""
+    records: Dict[Tuple[str, str, int], Dict[str, Any]] = {}
+    for root in RunPaths(folder, "").chain():
+        for record in read_scores_file(root):
+            records[(record["label"], record["part"], record["episodes"])] = record
+    return list(records.values())
+
+
+def read_scores_file(folder: str) -> List[Dict[str, Any]]:
+    """The records of one folder's :data:`SCORES_FILE` (none if it has no such file)."""
     path = RunPaths(folder, "").checkpoint_scores
     if not os.path.isfile(path):
         return []
@@ -125,7 +131,13 @@ def score_run(
     if n_episodes is None:  # as many as the run's own final evaluation (train's default: 100)
         n_episodes = int(args.get("final_eval_episodes") or 100)
     records = [] if rescore else load_scores(folder)
-    found = snapshots(paths, with_best, archived=[r for r in records if r["episodes"] == n_episodes])
+    found = snapshots(paths, with_best, kept=[r for r in records if r["episodes"] == n_episodes])
+    if not found:
+        held = sorted({r["episodes"] for r in records})
+        kept = f"its {SCORES_FILE} holds scores of {held} episodes per snapshot (pass -n with one of them)" if held else (
+            f"no {SCORES_FILE}")
+        raise SystemExit(f"{paths.root} holds no checkpoints, no final model and {kept}; `benchmark archive` keeps no "
+                         "models: point this at the run's own folder, and train with --save-freq N for checkpoints.")
     scored = []
     for label, steps, root, flags, model_file in found:
         record = cached(records, label, root, n_episodes)
@@ -191,7 +203,7 @@ def plot_scores(runs: Sequence[Tuple[str, Scored]], metric: str, out: str, title
 
 def cell_name(folder: str) -> str:
     """The benchmark cell (or log folder) a run folder ``<cell>/<algo>/<env>_<id>`` belongs to."""
-    return os.path.basename(os.path.dirname(os.path.dirname(folder)))
+    return os.path.basename(run_log_folder(RunPaths(folder, "")))
 
 
 def main(argv: Optional[Sequence[str]] = None) -> None:
@@ -211,12 +223,15 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
         parser.error(f"--labels gives {len(args.labels)} names for {len(args.runs)} runs; give one per run.")
     folders = [one_run_folder(run, holding="args.yml", hint="") for run in args.runs]
     labels = args.labels or [cell_name(folder) for folder in folders]
-    runs, metric = [], args.metric
+    runs, metrics = [], []
     for label, folder in zip(labels, folders):
-        scored, metric = score_run(folder, args.episodes, not args.no_best, metric, args.rescore)
+        scored, metric = score_run(folder, args.episodes, not args.no_best, args.metric, args.rescore)
         print(f"\n{folder}: held-out episodes of train's final evaluation (python -m edrd_sb3.evaluate per snapshot)")
         print_table(scored, metric)
         runs.append((label, scored))
+        metrics.append(metric)
+    if args.plot and len(set(metrics)) > 1:
+        raise SystemExit(f"The runs report different metrics ({', '.join(sorted(set(metrics)))}); pass --metric to plot one.")
     if args.plot:
         envs = sorted({str(RunPaths(folder, "").read_args()["env"]) for folder in folders})
         title = f"{', '.join(envs)}: {len(folders)} runs"

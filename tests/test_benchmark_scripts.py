@@ -121,6 +121,10 @@ def test_checkpoint_scores_scores_every_snapshot_on_the_held_out_maps(tmp_path):
                           "--labels", "archived", "live", "--plot", str(both))
     assert "scored " not in archived and both.stat().st_size > 0
     assert [line for line in archived.splitlines() if line.startswith("|")] == table * 2
+    # scores of another number of episodes cannot be played again without the models: it says which it holds
+    bad = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "checkpoint_scores.py"), str(tmp_path / "archive"),
+                          "-n", "2"], env=ENV, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert bad.returncode != 0 and "holds scores of [1, 3] episodes per snapshot (pass -n with one of them)" in bad.stderr
     # ... and without them it says where to point the script instead of failing on a missing file
     os.remove(next((tmp_path / "archive").glob("ppo/*/checkpoint_scores.json")))
     bad = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "checkpoint_scores.py"), str(tmp_path / "archive")],
@@ -218,6 +222,8 @@ def test_checkpoint_scores_and_progress_table_read_a_resumed_run_as_one(tmp_path
         first = train.main(["--algo", "ppo", "--env", "spread", "--reward", "edrd", "-n", str(5 * 192), "-f", str(tmp_path),
                             *common, "-params", "n_envs:2", "n_steps:32", "batch_size:96", "n_epochs:1", "n_demos:50"])
     assert first["interrupted"]
+    scored_first = run_script("checkpoint_scores.py", first["run_folder"], "-n", "1", "--no-best").count("scored ")
+    assert scored_first >= 3  # its checkpoints and the interrupted run's final model
     second = train.main(["-i", first["run_folder"], "-f", str(tmp_path), *common])
     assert second["num_timesteps"] == 5 * 192
 
@@ -229,6 +235,17 @@ def test_checkpoint_scores_and_progress_table_read_a_resumed_run_as_one(tmp_path
     steps = [int(m) for m in re.findall(r"\| checkpoint (\d+) \|", out)]
     assert steps == sorted(steps) and steps[0] == 192 and steps[-1] >= 4 * 192  # both parts' checkpoints
     assert "| final model |" in out
+    table = [line for line in out.splitlines() if line.startswith("|")]
+    # the first part's kept scores are read too: only the second part's snapshots are played
+    assert out.count("scored ") == len(table) - 2 - (scored_first - 1)  # header rows; the first part's final model is no row
+    # an archive of the cell keeps the second part only, and its scores file holds both parts' records: the same table
+    # even while the first part (where continues_run points) still exists with its models
+    from edrd_sb3.zoo.benchmark import archive_benchmark
+
+    archive = tmp_path.with_name(tmp_path.name + "_archive")
+    archive_benchmark(str(tmp_path), str(archive))
+    archived = run_script("checkpoint_scores.py", str(archive), "-n", "1", "--no-best")
+    assert "scored " not in archived and [line for line in archived.splitlines() if line.startswith("|")] == table
     out = run_script("progress_table.py", str(tmp_path), "--every", "192")
     assert second["run_folder"] in out and len(re.findall(r"^\| [0-9.]+M \|", out, flags=re.M)) == 5
 

@@ -34,7 +34,7 @@ from edrd_sb3.core.atomic import atomic_path, atomic_write_text
 from edrd_sb3.sb3.reward_wrapper import REWARD_MODES
 from edrd_sb3.zoo import hyperparams as hp
 from edrd_sb3.zoo.errors import EXIT_SIGINT, EXIT_SIGTERM, require
-from edrd_sb3.zoo.runs import RunPaths, run_ids
+from edrd_sb3.zoo.runs import RunPaths, run_ids, run_log_folder
 
 CELL_STATE = "cell.yml"
 GRID_FILE = "grid.yml"
@@ -522,7 +522,7 @@ def archive_benchmark(bench: str, dest: str) -> List[str]:
                        paths.checkpoint_scores):
             if os.path.isfile(source):
                 _copy_atomic(source, os.path.join(dest, relative, os.path.basename(source)))
-        cell_state = os.path.join(os.path.dirname(os.path.dirname(folder)), CELL_STATE)
+        cell_state = os.path.join(run_log_folder(paths), CELL_STATE)
         if os.path.isfile(cell_state):
             _copy_atomic(cell_state, os.path.join(dest, os.path.dirname(os.path.dirname(relative)), CELL_STATE))
         archived.append(relative)

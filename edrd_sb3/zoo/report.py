@@ -23,7 +23,7 @@ import numpy as np
 from edrd_sb3.zoo.benchmark import CELL_STATE, GRID_FILE, finished_run_folders, load_curve, read_yaml
 from edrd_sb3.zoo.curves import pyplot
 from edrd_sb3.zoo.errors import require
-from edrd_sb3.zoo.runs import RunPaths
+from edrd_sb3.zoo.runs import RunPaths, run_log_folder
 
 REFERENCE_REWARD = "edrd"
 BASE_COLUMNS = (
@@ -61,7 +61,7 @@ def find_runs(bench: str) -> List[Run]:
         summary = read_yaml(os.path.join(folder, "summary.yml"))
         if summary.get("final_mean_team_return") is None:
             continue
-        cell = read_yaml(os.path.join(os.path.dirname(os.path.dirname(folder)), CELL_STATE))
+        cell = read_yaml(os.path.join(run_log_folder(RunPaths(folder, "")), CELL_STATE))
         row: Dict[str, Any] = {
             "env": summary.get("env"),
             "algo": summary.get("algo"),
