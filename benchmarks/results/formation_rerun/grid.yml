@@ -129,3 +129,11 @@ variants:
   - -params
   - edrd.uniform_mix:0.5
   name: mix50
+- args:
+  - -params
+  - edrd.max_accuracy:0.9
+  name: gate90
+- args:
+  - -params
+  - edrd.learning_rate:lin_3e-4
+  name: dlin

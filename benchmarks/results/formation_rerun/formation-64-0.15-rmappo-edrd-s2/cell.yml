@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 88.94
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_collapse/formation-64-0.15-rmappo-edrd-s2/rmappo/formation-64-0.15_1
+seed: 2
+status: done
+updated: '2026-12-21T22:57:20Z'
+variant: default
+variant_args: []
+wall_time_s: 2580.9
