@@ -180,6 +180,8 @@ def plot_scores(runs: Sequence[Tuple[str, Scored]], metric: str, out: str, title
     fig, ax = plt.subplots(figsize=(6, 3.5))
     for name, scored in runs:
         points = [(steps, mean_interval(results[metric])) for _, steps, results in scored if steps is not None]
+        if not points and len(runs) > 1:
+            print(f"{name}: no checkpoints (train with --save-freq N), so no line on the plot")
         if points:
             x = np.array([p[0] for p in points], dtype=float)
             y = np.array([p[1] for p in points])
