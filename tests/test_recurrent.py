@@ -102,8 +102,9 @@ def loop_outputs(features, states, starts, lstm):
     return RecurrentActorCriticPolicy._process_sequence(features, states, starts, lstm)[0]
 
 
+@pytest.mark.parametrize("max_growth", [2.0, 0.0], ids=["padded", "packed"])
 @pytest.mark.parametrize("n_layers", [1, 2])
-def test_one_lstm_call_over_the_segments_gives_sb3_contribs_outputs_and_gradients(n_layers):
+def test_one_lstm_call_over_the_segments_gives_sb3_contribs_outputs_and_gradients(n_layers, max_growth):
     from edrd_sb3.sb3.recurrent import segmented_lstm_outputs
 
     th.manual_seed(0)
@@ -113,10 +114,13 @@ def test_one_lstm_call_over_the_segments_gives_sb3_contribs_outputs_and_gradient
     starts[0, 0] = starts[1, 4] = starts[1, 9] = starts[3, 0] = starts[3, 1] = starts[4, 11] = 1  # first, middle, last steps
     states = (th.randn(n_layers, n_seq, hidden), th.randn(n_layers, n_seq, hidden))
     results = []
-    for run in (loop_outputs, segmented_lstm_outputs):
+    for one_call in (False, True):
         features = th.randn(n_seq * seq_len, size, generator=th.Generator().manual_seed(1), requires_grad=True)
         lstm.zero_grad()
-        outputs = run(features, states, starts.flatten(), lstm)
+        if one_call:
+            outputs = segmented_lstm_outputs(features, states, starts.flatten(), lstm, max_growth=max_growth)
+        else:
+            outputs = loop_outputs(features, states, starts.flatten(), lstm)
         (outputs * th.arange(outputs.numel()).reshape(outputs.shape).sin()).sum().backward()
         results.append((outputs.detach(), features.grad, [p.grad.clone() for p in lstm.parameters()]))
     (loop, loop_grad, loop_params), (one_call, grad, params) = results
@@ -127,15 +131,22 @@ def test_one_lstm_call_over_the_segments_gives_sb3_contribs_outputs_and_gradient
         th.testing.assert_close(p, q, atol=1e-6, rtol=1e-5)
 
 
-def test_many_short_episodes_fall_back_to_the_step_by_step_loop():
-    from edrd_sb3.sb3.recurrent import segmented_lstm_outputs
+def test_many_short_episodes_beside_a_long_one_run_as_a_packed_sequence(monkeypatch):
+    from edrd_sb3.sb3 import recurrent
 
+    packed = []
+    original = recurrent.packed_lstm_outputs
+    monkeypatch.setattr(recurrent, "packed_lstm_outputs", lambda *args: packed.append(args[1].tolist()) or original(*args))
     lstm = th.nn.LSTM(3, 4)
-    states = (th.zeros(1, 2, 4), th.zeros(1, 2, 4))
+    states = (th.randn(1, 2, 4), th.randn(1, 2, 4))
     starts = th.zeros(2, 10)
     starts[0, ::2] = 1  # five pieces of 2 steps beside a piece of 10: 6 x 10 padded steps for 20
-    assert segmented_lstm_outputs(th.randn(20, 3), states, starts.flatten(), lstm) is None
-    assert segmented_lstm_outputs(th.randn(20, 3), states, starts.flatten(), lstm, max_growth=3.0) is not None
+    features = th.randn(20, 3)
+    outputs = recurrent.segmented_lstm_outputs(features, states, starts.flatten(), lstm)
+    assert packed == [[2, 2, 2, 2, 2, 10]]  # the LSTM runs the pieces' own steps
+    th.testing.assert_close(outputs, loop_outputs(features, states, starts.flatten(), lstm), atol=1e-6, rtol=1e-5)
+    recurrent.segmented_lstm_outputs(features, states, starts.flatten(), lstm, max_growth=3.0)
+    assert len(packed) == 1  # within the growth allowed: padded, no packing
 
 
 def masked_rollout(chunk_length, one_call):
@@ -210,20 +221,24 @@ def test_whole_rows_of_a_minibatch_that_starts_inside_a_row_still_run_in_one_cal
     # row length; without cut_padding that padding made one piece as long as a row, and the layout fell back
     from edrd_sb3.sb3 import recurrent
 
-    results = []
-    original = recurrent.segmented_lstm_outputs
+    layouts = []
+    original, original_packed = recurrent.segmented_lstm_outputs, recurrent.packed_lstm_outputs
 
     def recorded(*args, **kwargs):
-        out = original(*args, **kwargs)
-        results.append(out is not None)
-        return out
+        layouts.append("padded")
+        return original(*args, **kwargs)
+
+    def packed(*args):
+        layouts[-1] = "packed"
+        return original_packed(*args)
 
     monkeypatch.setattr(recurrent, "segmented_lstm_outputs", recorded)
+    monkeypatch.setattr(recurrent, "packed_lstm_outputs", packed)
     model = masked_rollout(64, one_call=True)
     model.policy.set_training_mode(False)
     assert max(error for error, _, _ in recompute(model)) < 1e-5
-    assert results and all(results), results
+    assert layouts and set(layouts) == {"padded"}, layouts
     monkeypatch.setattr(recurrent, "cut_padding", lambda starts, mask, n_seq: starts)
-    results.clear()
-    recompute(model)
-    assert not all(results)  # the partial rows' padding is what made it fall back
+    layouts.clear()
+    assert max(error for error, _, _ in recompute(model)) < 1e-5
+    assert "packed" in layouts  # the partial rows' padding is what made the padded layout too long

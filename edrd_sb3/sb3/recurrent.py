@@ -11,7 +11,7 @@ sb3-contrib's policies then run their LSTMs one step at a time over any sequence
 :class:`SegmentedSequencesMixin` runs the training pass in one LSTM call instead, with the same outputs.
 """
 
-from typing import Any, Optional, Tuple
+from typing import Any, Tuple
 
 import numpy as np
 import torch as th
@@ -19,8 +19,8 @@ from sb3_contrib.common.recurrent.buffers import RecurrentDictRolloutBuffer, Rec
 from sb3_contrib.common.recurrent.policies import RecurrentActorCriticPolicy
 from torch import nn
 
-# the one-call layout runs (segments x longest segment) LSTM steps; past this many times the sequences' own
-# steps (many short episodes) sb3-contrib's step-by-step loop is the cheaper of the two
+# the padded one-call layout runs (segments x longest segment) LSTM steps; past this many times the sequences' own
+# steps (many short episodes beside a long one) the segments run as a packed sequence instead
 MAX_SEGMENT_GROWTH = 2.0
 
 
@@ -127,13 +127,15 @@ def segmented_lstm_outputs(
     episode_starts: th.Tensor,
     lstm: nn.LSTM,
     max_growth: float = MAX_SEGMENT_GROWTH,
-) -> Optional[th.Tensor]:
+) -> th.Tensor:
     """
     The outputs of sb3-contrib's ``_process_sequence`` (an LSTM over ``n_seq`` sequences whose states reset to
     zero at every episode start) in one LSTM call: each sequence is cut at its episode starts, the pieces run
     side by side, each padded at its end to the longest (padding after a piece cannot change its outputs), and
-    the outputs are gathered back in sequence order. ``None`` when that layout would run more than
-    ``max_growth`` times the sequences' own steps (then loop step by step as sb3-contrib does).
+    the outputs are gathered back in sequence order. Where the padding would make that more than ``max_growth``
+    times the sequences' own steps (many short episodes beside a long one), the pieces go in as a packed sequence
+    instead (:func:`packed_lstm_outputs`: the LSTM runs only their real steps), where sb3-contrib would loop
+    step by step.
 
     :param features: ``(n_seq * seq_len, input_size)``, sequence-major as sb3-contrib's buffers give them
     :param lstm_states: hidden and cell states at the sequences' first steps, each ``(n_layers, n_seq, hidden)``
@@ -151,15 +153,26 @@ def segmented_lstm_outputs(
     n_pieces = len(begin)
     position = th.arange(n_steps, device=features.device) - begin[piece_of_step]
     longest = int(position.max()) + 1
-    if n_pieces * longest > max_growth * n_steps:
-        return None
     padded = features.new_zeros((longest, n_pieces, lstm.input_size))
     padded[position, piece_of_step] = features
     # a piece that begins a sequence without an episode start carries the sequence's states; any other starts at zero
     carry = (~starts[begin]).to(features.dtype).view(1, n_pieces, 1)
     sequence = begin // seq_len
-    outputs, _ = lstm(padded, (lstm_states[0][:, sequence] * carry, lstm_states[1][:, sequence] * carry))
+    states = (lstm_states[0][:, sequence] * carry, lstm_states[1][:, sequence] * carry)
+    if n_pieces * longest > max_growth * n_steps:
+        lengths = th.bincount(piece_of_step, minlength=n_pieces)
+        outputs = packed_lstm_outputs(padded, lengths, states, lstm)
+    else:
+        outputs, _ = lstm(padded, states)
     return outputs[position, piece_of_step]
+
+
+def packed_lstm_outputs(padded: th.Tensor, lengths: th.Tensor, states: Tuple[th.Tensor, th.Tensor], lstm: nn.LSTM) -> th.Tensor:
+    """``lstm`` over ``padded`` ``(longest, n_pieces, input)`` as a packed sequence of the given lengths: the same
+    outputs on the real steps (zeros after), computed for those steps only. ``states`` in the pieces' order."""
+    packed = nn.utils.rnn.pack_padded_sequence(padded, lengths.cpu(), enforce_sorted=False)
+    outputs, _ = lstm(packed, states)  # nn.LSTM puts the states in the packed order itself
+    return nn.utils.rnn.pad_packed_sequence(outputs, total_length=padded.shape[0])[0]
 
 
 class SegmentedSequencesMixin:
@@ -184,7 +197,5 @@ class SegmentedSequencesMixin:
         self, features: th.Tensor, lstm_states: Tuple[th.Tensor, th.Tensor], episode_starts: th.Tensor, lstm: nn.LSTM
     ) -> Tuple[th.Tensor, Any]:
         if self._training_pass and bool((episode_starts != 0).any()):
-            outputs = segmented_lstm_outputs(features, lstm_states, episode_starts, lstm)
-            if outputs is not None:
-                return outputs, None  # evaluate_actions drops the final states
+            return segmented_lstm_outputs(features, lstm_states, episode_starts, lstm), None  # final states: dropped
         return RecurrentActorCriticPolicy._process_sequence(features, lstm_states, episode_starts, lstm)
