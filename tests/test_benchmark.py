@@ -214,6 +214,12 @@ def test_report_draws_final_metrics_per_variant_as_bars_like_fig7(tmp_path):
                           "team_park=R2", "--env", "formation-32-0.05"])
     assert {r.row["env"] for r in out["runs"]} == {"formation-32-0.05"} and "formation-64-0.15" not in out["markdown"]
     assert not [p for p in os.listdir(tmp_path / "r3") if "64" in p]
+    # a run of another env that both folders hold does not stop a report of this one
+    fake_run(bench, bm.Cell("formation-64-0.15", "rmappo", "team", bm.Variant("R2"), 0), 50.0, 40.0)
+    with pytest.raises(ValueError, match="is in both"):
+        report.find_runs_in([bench, park], {"team_park": "R2"})
+    assert {r.row["env"] for r in report.find_runs_in([bench, park], {"team_park": "R2"}, envs=["formation-32-0.05"])} == {
+        "formation-32-0.05"}
     with pytest.raises(ValueError, match="No finished run of 'formation-32-0.5'; the runs are of: formation-32-0.05, formation-64"):
         benchmark.main(["report", bench, park, "--no-plots", "--rename-variant", "team_park=R2", "--env", "formation-32-0.5"])
     with pytest.raises(SystemExit):

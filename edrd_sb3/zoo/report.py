@@ -86,30 +86,36 @@ def find_runs(bench: str) -> List[Run]:
     return runs
 
 
-def find_runs_in(benches: Sequence[str], variant_names: Optional[Mapping[str, str]] = None) -> List[Run]:
+def find_runs_in(
+    benches: Sequence[str], variant_names: Optional[Mapping[str, str]] = None, envs: Optional[Sequence[str]] = None
+) -> List[Run]:
     """
     The finished runs of several benchmark folders (e.g. an archive in the repo and this week's new seeds)
     as one list; ``run_folder`` then names the folder too.
 
     :param variant_names: old -> new variant name, for runs of one setting that two grids named apart
         (e.g. ``team_park`` of one grid is ``R0`` of the Fig. 7 grid)
+    :param envs: only the runs of these envs (:func:`runs_of_envs`); the others are not compared either
     :raises ValueError: when two folders hold the same run (env, algo, method, seed)
     """
+    found = [(bench, run) for bench in benches for run in find_runs(bench)]
+    if envs:  # before the duplicate check: other envs' runs are not compared
+        wanted = {id(run) for run in runs_of_envs([run for _, run in found], envs)}
+        found = [(bench, run) for bench, run in found if id(run) in wanted]
     runs: List[Run] = []
     seen: Dict[Tuple[Any, ...], str] = {}
-    for bench in benches:
-        for run in find_runs(bench):
-            if len(benches) > 1:
-                run.row["run_folder"] = os.path.join(bench, run.row["run_folder"])
-            run.row["variant"] = (variant_names or {}).get(run.row["variant"], run.row["variant"])
-            key = (run.row["env"], run.row["algo"], run.method, run.row["seed"])
-            if key in seen:
-                renamed = " (or rename that variant to a name the other folder does not use)" if variant_names else ""
-                raise ValueError(
-                    f"{key} is in both {seen[key]!r} and {run.row['run_folder']!r}: give each run to one folder only{renamed}."
-                )
-            seen[key] = run.row["run_folder"]
-            runs.append(run)
+    for bench, run in found:
+        if len(benches) > 1:
+            run.row["run_folder"] = os.path.join(bench, run.row["run_folder"])
+        run.row["variant"] = (variant_names or {}).get(run.row["variant"], run.row["variant"])
+        key = (run.row["env"], run.row["algo"], run.method, run.row["seed"])
+        if key in seen:
+            renamed = " (or rename that variant to a name the other folder does not use)" if variant_names else ""
+            raise ValueError(
+                f"{key} is in both {seen[key]!r} and {run.row['run_folder']!r}: give each run to one folder only{renamed}."
+            )
+        seen[key] = run.row["run_folder"]
+        runs.append(run)
     runs.sort(key=_run_order)
     return runs
 
@@ -549,11 +555,9 @@ def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None
     from edrd_sb3.zoo.experiment import git_commit
 
     benches = [bench] if isinstance(bench, str) else list(bench)
-    runs = find_runs_in(benches, variant_names)
-    if not runs:
+    if not any(find_runs(b) for b in benches):
         raise FileNotFoundError(f"No finished runs (summary.yml with interrupted: null) under {', '.join(map(repr, benches))}.")
-    if envs:
-        runs = runs_of_envs(runs, envs)
+    runs = find_runs_in(benches, variant_names, envs)
     out_dir = out_dir or benches[0]
     os.makedirs(out_dir, exist_ok=True)
     command = shlex.join(["python", "-m", "edrd_sb3.benchmark", *argv]) if argv else (

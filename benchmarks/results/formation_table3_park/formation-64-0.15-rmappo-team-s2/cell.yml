@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 2
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 109.24666666666666
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-64-0.15-rmappo-team-s2/rmappo/formation-64-0.15_2
+seed: 2
+status: done
+updated: '2026-12-21T23:40:30Z'
+variant: default
+variant_args: []
+wall_time_s: 2136.7
