@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 92.71333333333334
+n_demos: null
+reward: uniform
+run_folder: /work/bench/formation_collapse/formation-64-0.15-rmappo-uniform-s1/rmappo/formation-64-0.15_1
+seed: 1
+status: done
+updated: '2026-12-22T00:56:04Z'
+variant: default
+variant_args: []
+wall_time_s: 2249.0
