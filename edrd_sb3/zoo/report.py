@@ -97,8 +97,11 @@ def find_runs_in(
         (e.g. ``team_park`` of one grid is ``R0`` of the Fig. 7 grid)
     :param envs: only the runs of these envs (:func:`runs_of_envs`); the others are not compared either
     :raises ValueError: when two folders hold the same run (env, algo, method, seed)
+    :raises FileNotFoundError: when none of the folders holds a finished run
     """
     found = [(bench, run) for bench in benches for run in find_runs(bench)]
+    if not found:
+        raise FileNotFoundError(f"No finished runs (summary.yml with interrupted: null) under {', '.join(map(repr, benches))}.")
     if envs:  # before the duplicate check: other envs' runs are not compared
         wanted = {id(run) for run in runs_of_envs([run for _, run in found], envs)}
         found = [(bench, run) for bench, run in found if id(run) in wanted]
@@ -555,8 +558,6 @@ def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None
     from edrd_sb3.zoo.experiment import git_commit
 
     benches = [bench] if isinstance(bench, str) else list(bench)
-    if not any(find_runs(b) for b in benches):
-        raise FileNotFoundError(f"No finished runs (summary.yml with interrupted: null) under {', '.join(map(repr, benches))}.")
     runs = find_runs_in(benches, variant_names, envs)
     out_dir = out_dir or benches[0]
     os.makedirs(out_dir, exist_ok=True)
