@@ -226,6 +226,11 @@ def test_report_draws_final_metrics_per_variant_as_bars_like_fig7(tmp_path):
         benchmark.main(["report", bench, "--rename-variant", "team_park"])
 
 
+def test_report_of_folders_without_finished_runs_says_so(tmp_path):
+    with pytest.raises(FileNotFoundError, match="No finished runs"):
+        report.find_runs_in([str(tmp_path), str(tmp_path)])
+
+
 def test_report_confidence_intervals_do_not_depend_on_numpys_global_seed():
     scores = {"a": np.array([0.2, 0.4, 0.3]).reshape(-1, 1)}
     intervals = []
