@@ -2,6 +2,7 @@
 
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -102,6 +103,11 @@ def test_checkpoint_scores_scores_every_snapshot_on_the_held_out_maps(tmp_path):
     # the scores are kept: a second call plays nothing and prints the same table; --rescore plays them all again
     again = run_script("checkpoint_scores.py", str(tmp_path), "-n", "3")
     assert "scored " not in again and [line for line in again.splitlines() if line.startswith("|")] == table
+    # a best model saved again (a new stamp) is played again, and only it
+    best = next(tmp_path.glob("ppo/*/best_model.zip"))
+    os.utime(best, ns=(best.stat().st_atime_ns, best.stat().st_mtime_ns + 10**9))
+    resaved = run_script("checkpoint_scores.py", str(tmp_path), "-n", "3")
+    assert resaved.count("scored ") == 1 and "scored best_model.zip" in resaved
     kept = next(tmp_path.glob("ppo/*/checkpoint_scores.json"))
     kept.write_text('{"snapshots": [')  # a damaged file: a line that says what to do, not a JSON traceback
     bad = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "checkpoint_scores.py"), str(tmp_path), "-n", "3"],
@@ -121,6 +127,15 @@ def test_checkpoint_scores_scores_every_snapshot_on_the_held_out_maps(tmp_path):
                           "--labels", "archived", "live", "--plot", str(both))
     assert "scored " not in archived and both.stat().st_size > 0
     assert [line for line in archived.splitlines() if line.startswith("|")] == table * 2
+    # a run without checkpoints beside one with them: the plot says why it has no line for it
+    bare = tmp_path / "bare" / "ppo" / next(tmp_path.glob("ppo/*")).name
+    shutil.copytree(next(tmp_path.glob("ppo/*")), bare)
+    for path in [*bare.glob("rl_model_*_steps.zip"), bare / "checkpoint_scores.json"]:
+        os.remove(path)
+    lines = run_script("checkpoint_scores.py", str(next(tmp_path.glob("ppo/*"))), str(bare), "-n", "3", "--no-best", "--labels", "live", "bare",
+                       "--plot", str(tmp_path / "bare.png"))
+    assert lines.count("scored ") == 1 and "bare: no checkpoints (train with --save-freq N)" in lines
+    assert "live: no checkpoints" not in lines
     # scores of another number of episodes cannot be played again without the models: it says which it holds
     bad = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "checkpoint_scores.py"), str(tmp_path / "archive"),
                           "-n", "2"], env=ENV, cwd=ROOT, capture_output=True, text=True, timeout=300)
