@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 107.05666666666666
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-64-0.15-recurrent_ppo-team-s0/recurrent_ppo/formation-64-0.15_1
+seed: 0
+status: done
+updated: '2026-12-24T13:58:14Z'
+variant: default
+variant_args: []
+wall_time_s: 866.2
