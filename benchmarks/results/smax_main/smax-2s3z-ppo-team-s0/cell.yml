@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: smax-2s3z
+executor: local
+final_mean_team_return: 2.000000033851393
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-2s3z-ppo-team-s0/ppo/smax-2s3z_1
+seed: 0
+status: done
+updated: '2026-12-24T14:14:45Z'
+variant: default
+variant_args: []
+wall_time_s: 1774.9

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: smax-2s3z
+executor: local
+final_mean_team_return: 2.0000000330001058
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-2s3z-ppo-team-s2/ppo/smax-2s3z_1
+seed: 2
+status: done
+updated: '2026-12-24T15:25:28Z'
+variant: default
+variant_args: []
+wall_time_s: 2001.2
