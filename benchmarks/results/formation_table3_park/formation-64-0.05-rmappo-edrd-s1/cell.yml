@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.05
+executor: local
+final_mean_team_return: 49.92666666666666
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3_park/formation-64-0.05-rmappo-edrd-s1/rmappo/formation-64-0.05_1
+seed: 1
+status: done
+updated: '2026-12-24T15:19:18Z'
+variant: default
+variant_args: []
+wall_time_s: 1470.2

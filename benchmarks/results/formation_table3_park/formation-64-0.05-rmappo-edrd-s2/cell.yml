@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.05
+executor: local
+final_mean_team_return: 100.77666666666669
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3_park/formation-64-0.05-rmappo-edrd-s2/rmappo/formation-64-0.05_1
+seed: 2
+status: done
+updated: '2026-12-24T16:09:53Z'
+variant: default
+variant_args: []
+wall_time_s: 1333.6

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.05
+executor: local
+final_mean_team_return: 130.92999999999998
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-64-0.05-rmappo-team-s1/rmappo/formation-64-0.05_1
+seed: 1
+status: done
+updated: '2026-12-24T14:54:07Z'
+variant: default
+variant_args: []
+wall_time_s: 1472.8

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.05
+executor: local
+final_mean_team_return: 125.21333333333334
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-64-0.05-rmappo-team-s2/rmappo/formation-64-0.05_1
+seed: 2
+status: done
+updated: '2026-12-24T15:47:17Z'
+variant: default
+variant_args: []
+wall_time_s: 1656.4
