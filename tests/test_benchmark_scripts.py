@@ -128,11 +128,12 @@ def test_checkpoint_scores_scores_every_snapshot_on_the_held_out_maps(tmp_path):
     assert "scored " not in archived and both.stat().st_size > 0
     assert [line for line in archived.splitlines() if line.startswith("|")] == table * 2
     # a run without checkpoints beside one with them: the plot says why it has no line for it
-    bare = tmp_path / "bare" / "ppo" / next(tmp_path.glob("ppo/*")).name
-    shutil.copytree(next(tmp_path.glob("ppo/*")), bare)
+    live = next(tmp_path.glob("ppo/*"))
+    bare = tmp_path / "bare" / "ppo" / live.name
+    shutil.copytree(live, bare)
     for path in [*bare.glob("rl_model_*_steps.zip"), bare / "checkpoint_scores.json"]:
         os.remove(path)
-    lines = run_script("checkpoint_scores.py", str(next(tmp_path.glob("ppo/*"))), str(bare), "-n", "3", "--no-best", "--labels", "live", "bare",
+    lines = run_script("checkpoint_scores.py", str(live), str(bare), "-n", "3", "--no-best", "--labels", "live", "bare",
                        "--plot", str(tmp_path / "bare.png"))
     assert lines.count("scored ") == 1 and "bare: no checkpoints (train with --save-freq N)" in lines
     assert "live: no checkpoints" not in lines
