@@ -4,9 +4,11 @@ envs:
 - formation-32-0.05
 rewards:
 - team
+- edrd
 seeds:
 - 0
 - 1
+- 2
 train_args:
 - --verbose
 - '0'

@@ -6,6 +6,7 @@ envs:
 - formation-32-0.05
 - formation-64-0.15
 - formation-64-0.05
+- formation-128-0.15
 exclude:
 - algo: recurrent_ppo
   reward: edrd

@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: formation-128-0.15
+executor: local
+final_mean_team_return: 213.2133333333333
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-128-0.15-recurrent_ppo-team-s0/recurrent_ppo/formation-128-0.15_1
+seed: 0
+status: done
+updated: '2026-12-24T17:03:26Z'
+variant: default
+variant_args: []
+wall_time_s: 1844.6

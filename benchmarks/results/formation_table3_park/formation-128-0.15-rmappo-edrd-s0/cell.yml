@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-128-0.15
+executor: local
+final_mean_team_return: 223.99666666666667
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3_park/formation-128-0.15-rmappo-edrd-s0/rmappo/formation-128-0.15_1
+seed: 0
+status: done
+updated: '2026-12-24T18:12:12Z'
+variant: default
+variant_args: []
+wall_time_s: 3251.7

@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: formation-64-0.05
+executor: local
+final_mean_team_return: 132.23333333333332
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-64-0.05-recurrent_ppo-team-s2/recurrent_ppo/formation-64-0.05_1
+seed: 2
+status: done
+updated: '2026-12-24T18:33:54Z'
+variant: default
+variant_args: []
+wall_time_s: 1259.8
