@@ -112,6 +112,7 @@ reference:
 rewards:
 - team
 - edrd
+- uniform
 seeds:
 - 0
 - 1

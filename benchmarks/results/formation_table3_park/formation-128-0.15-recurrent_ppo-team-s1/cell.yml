@@ -1,0 +1,14 @@
+algo: recurrent_ppo
+attempts: 1
+env: formation-128-0.15
+executor: local
+final_mean_team_return: 213.55333333333337
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-128-0.15-recurrent_ppo-team-s1/recurrent_ppo/formation-128-0.15_1
+seed: 1
+status: done
+updated: '2026-12-24T20:00:26Z'
+variant: default
+variant_args: []
+wall_time_s: 2390.2

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 2
+env: formation-128-0.15
+executor: local
+final_mean_team_return: 147.41
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3_park/formation-128-0.15-rmappo-edrd-s1/rmappo/formation-128-0.15_2
+seed: 1
+status: done
+updated: '2026-12-24T19:55:22Z'
+variant: default
+variant_args: []
+wall_time_s: 2068.2

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-128-0.15
+executor: local
+final_mean_team_return: 188.54999999999995
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3_park/formation-128-0.15-rmappo-edrd-s2/rmappo/formation-128-0.15_1
+seed: 2
+status: done
+updated: '2026-12-24T20:59:48Z'
+variant: default
+variant_args: []
+wall_time_s: 3822.4

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-128-0.15
+executor: local
+final_mean_team_return: 203.71
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-128-0.15-rmappo-team-s1/rmappo/formation-128-0.15_1
+seed: 1
+status: done
+updated: '2026-12-24T21:40:44Z'
+variant: default
+variant_args: []
+wall_time_s: 3406.8

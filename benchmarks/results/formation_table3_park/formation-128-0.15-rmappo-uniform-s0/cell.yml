@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-128-0.15
+executor: local
+final_mean_team_return: 207.8666666666667
+n_demos: null
+reward: uniform
+run_folder: /work/bench/formation_table3_park/formation-128-0.15-rmappo-uniform-s0/rmappo/formation-128-0.15_1
+seed: 0
+status: done
+updated: '2026-12-24T21:54:55Z'
+variant: default
+variant_args: []
+wall_time_s: 3244.8
