@@ -76,11 +76,26 @@ def snapshots(
     if os.path.isfile(paths.final_model):
         found.append(("final model", None, paths.root, [], paths.final_model))
     parent, live = os.path.dirname(paths.root), {label for label, *_ in found}
-    found += [(r["label"], r["steps"], os.path.join(parent, r["part"]), [], None) for r in kept
+    found += [(r["label"], r["steps"], os.path.join(parent, r["part"]), [], None) for r in kept_snapshots(paths, kept)
               if r["label"] not in live and (with_best or r["label"] != "best_model.zip")]
     order = {"best_model.zip": 1, "final model": 2}
     found.sort(key=lambda snapshot: (order.get(snapshot[0], 0), snapshot[1] or 0))
     return found
+
+
+def kept_snapshots(paths: RunPaths, kept: Sequence[Dict[str, Any]]) -> List[Dict[str, Any]]:
+    """The score records that stand for snapshots by the same rules as live models: one per checkpoint timestep
+    (the latest part of the history that saved it), the best and final models of the run's own (last) part only."""
+    rank = {os.path.basename(root): i for i, root in enumerate(paths.chain())}
+    own = os.path.basename(paths.root)
+    by_steps: Dict[int, Dict[str, Any]] = {}
+    models = []
+    for record in sorted(kept, key=lambda r: rank.get(r["part"], -1)):
+        if record["steps"] is not None:
+            by_steps[int(record["steps"])] = record
+        elif record["part"] == own:
+            models.append(record)
+    return [by_steps[steps] for steps in sorted(by_steps)] + models
 
 
 def snapshot_stamp(model_file: str) -> Dict[str, int]:

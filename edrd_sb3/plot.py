@@ -1,10 +1,11 @@
 """Learning curves of the true team return, several runs or reward modes in one PNG.
 
-``python -m edrd_sb3.plot -f logs --algo ppo --env spread [--exp-ids 1 2 3] [--group-by reward] -o curves.png``
+``python -m edrd_sb3.plot -f logs [more_logs ...] --algo ppo --env spread [--exp-ids 1 2 3] [--group-by reward] -o curves.png``
 reads each run's ``evaluations.npz`` (written by :class:`~edrd_sb3.sb3.team_evaluation.TeamEvalCallback`):
 the mean team return over the evaluation episodes against model timesteps. Runs of one group
 (same reward mode from ``args.yml``, same algo, ...) are seeds: the line is their mean and the
-band mean +- std. A run without ``evaluations.npz`` falls back to its training ``monitor.csv``
+band mean +- std; several ``-f`` folders (a benchmark's seed cells) are read as one, and ``--group-by none``
+names each line by its folder and run. A run without ``evaluations.npz`` falls back to its training ``monitor.csv``
 (rolling mean of the team return per team episode), labelled as such. Train's final evaluation
 (``summary.yml``'s ``final_mean_team_return`` +- ``final_std_team_return``, on more held-out
 episodes than the periodic ones) is drawn as its own marker with its error bar.
@@ -17,6 +18,8 @@ PPO's ``train/entropy_loss``, ``train/approx_kl``, ``train/value_loss``, the per
 """
 
 import argparse
+import itertools
+import os
 from typing import Dict, List, Optional, Sequence, Tuple
 
 
@@ -29,7 +32,8 @@ from edrd_sb3.zoo.runs import find_run, run_ids
 def make_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m edrd_sb3.plot", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("-f", "--log-folder", default="logs", help="root of the run folders")
+    parser.add_argument("-f", "--log-folder", nargs="+", default=["logs"],
+                        help="root(s) of the run folders; several (e.g. the seed cells of a benchmark) are plotted together")
     parser.add_argument("--algo", nargs="+", required=True, help="algorithm folder(s), e.g. ppo (several: compare)")
     parser.add_argument(
         "--env", required=True,
@@ -58,28 +62,34 @@ def load_curves(args: argparse.Namespace, algos: List[str], key: Optional[str]) 
     column; runs without one are skipped with a line saying why, a key no run has raises its ``KeyError``."""
     curves: List[Curve] = []
     missing_key: Optional[KeyError] = None
-    for algo in algos:
-        ids = args.exp_ids if args.exp_ids else run_ids(args.log_folder, algo, args.env)
+    folders = args.log_folder
+    for folder, algo in itertools.product(folders, algos):
+        ids = args.exp_ids if args.exp_ids else run_ids(folder, algo, args.env)
         if not ids:
-            find_run(args.log_folder, algo, args.env)  # raises with the command that creates a run
-        runs = {run_id: find_run(args.log_folder, algo, args.env, run_id) for run_id in ids}
+            find_run(folder, algo, args.env)  # raises with the command that creates a run
+        runs = {run_id: find_run(folder, algo, args.env, run_id) for run_id in ids}
         continued = superseded_runs(runs)
         for run_id, paths in runs.items():
             if run_id in continued:
-                print(f"{algo} run {run_id} was continued by run {continued[run_id]} (-i), whose curve includes it.")
+                print(f"{paths.root} was continued by run {continued[run_id]} (-i), whose curve includes it.")
                 continue
             try:
                 if key is None:
-                    curves.append(load_curve(paths, run_id, algo, args.env, window=args.window))
+                    curve = load_curve(paths, run_id, algo, args.env, window=args.window)
                 else:
-                    curves.append(load_progress_curve(paths, run_id, algo, key))
+                    curve = load_progress_curve(paths, run_id, algo, key)
             except (ValueError, FileNotFoundError, KeyError) as err:  # e.g. a run stopped before its first episode
                 print(f"Skipping {paths.root}: {err.args[0] if isinstance(err, KeyError) else err}")
                 missing_key = missing_key or (err if isinstance(err, KeyError) else None)
+                continue
+            curve.folder = os.path.basename(os.path.normpath(folder)) if len(folders) > 1 else None
+            curves.append(curve)
     if not curves and missing_key is not None:
         raise missing_key  # no run has it: the message lists the keys there are
     if not curves:
-        raise FileNotFoundError(f"No run of {', '.join(algos)} on {args.env} under {args.log_folder!r} has a curve to plot yet.")
+        raise FileNotFoundError(
+            f"No run of {', '.join(algos)} on {args.env} under {', '.join(map(repr, folders))} has a curve to plot yet."
+        )
     return curves
 
 

@@ -264,6 +264,17 @@ def test_checkpoint_scores_and_progress_table_read_a_resumed_run_as_one(tmp_path
     assert "scored " not in archived and [line for line in archived.splitlines() if line.startswith("|")] == table
     out = run_script("progress_table.py", str(tmp_path), "--every", "192")
     assert second["run_folder"] in out and len(re.findall(r"^\| [0-9.]+M \|", out, flags=re.M)) == 5
+    # the archive keeps the first part's training statistics too: its plots and tables cover the whole run
+    # after the benchmark folder is gone
+    from edrd_sb3.zoo import curves
+
+    live = curves.load_progress_curve(RunPaths(second["run_folder"], "spread"), 2, "ppo", "edrd/d_agent")
+    shutil.rmtree(tmp_path)
+    archived_second = RunPaths(os.path.join(str(archive), os.path.relpath(second["run_folder"], str(tmp_path))), "spread")
+    kept = curves.load_progress_curve(archived_second, 2, "ppo", "edrd/d_agent")
+    assert kept.timesteps.tolist() == live.timesteps.tolist() and kept.timesteps[0] < 2 * 192
+    out = run_script("progress_table.py", str(archive), "--every", "192")
+    assert archived_second.root in out and len(re.findall(r"^\| [0-9.]+M \|", out, flags=re.M)) == 5
 
 
 def test_share_returns_names_how_formation_and_smax_episodes_end(monkeypatch):

@@ -2,6 +2,7 @@
 
 import io
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -120,7 +121,7 @@ def test_interrupt_then_resume_reaches_the_same_budget_with_the_saved_discrimina
     assert resumed_config == yaml.safe_load(open(paths.config))  # hyperparameters carried over
 
 
-def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(tmp_path, tiny_demos, monkeypatch):
+def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(tmp_path, tiny_demos, monkeypatch, capsys):
     evals = ["--eval-freq", str(ROLLOUT), "--eval-episodes", "1"]
     with monkeypatch.context() as patch:
         patch.setattr(experiment, "StopOnRequestCallback", _RaiseAt)
@@ -148,6 +149,19 @@ def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(t
         assert two_panels.size[1] > one_panel.size[1] and two_panels.size[0] == one_panel.size[0]
     with pytest.raises(KeyError, match="edrd/d_expert"):  # a wrong key: the message lists the keys there are
         plot.main(["-f", str(tmp_path), "--algo", "ppo", "--env", "spread", "--key", "edrd/d_agnet", "-o", str(tmp_path / "x.png")])
+    # a copy of the folder (the two parts moved together) is the same history, and several folders plot together:
+    # one line per folder with --group-by none, one curve of two seeds by reward mode
+    copy = tmp_path.with_name(tmp_path.name + "_copy")
+    shutil.copytree(tmp_path, copy)
+    copied = find_run(str(copy), "ppo", "spread", 2)
+    assert copied.chain() == [os.path.join(str(copy), "ppo", "spread_1"), copied.root]
+    assert curves.load_progress_curve(copied, 2, "ppo", "edrd/d_agent").timesteps.tolist() == d_agent.timesteps.tolist()
+    capsys.readouterr()
+    both = ["-f", str(tmp_path), str(copy), "--algo", "ppo", "--env", "spread", "--key", "edrd/d_agent", "-o", str(copy / "d.png")]
+    plot.main(both + ["--group-by", "none"])
+    assert "Saved 2 curve(s) from 2 run(s)" in capsys.readouterr().out
+    plot.main(both)
+    assert "Saved 1 curve(s) from 2 run(s)" in capsys.readouterr().out
 
 
 def test_sigterm_saves_and_exits_with_the_shells_code(tmp_path, tiny_demos):

@@ -500,7 +500,8 @@ def archive_benchmark(bench: str, dest: str) -> List[str]:
     """
     Copy what ``report`` reads (``grid.yml``, each cell's ``cell.yml``, each finished run's summary,
     arguments, config, command and ``evaluations.npz``), the run's ``progress.csv`` (training statistics,
-    for ``plot --key``) and its held-out checkpoint scores if they were played (``checkpoint_scores.json``)
+    for ``plot --key``; with those of the parts of its history a resumed cell trained before, and their
+    ``args.yml``, which links them) and its held-out checkpoint scores if they were played (``checkpoint_scores.json``)
     from ``bench`` to ``dest``, same layout, no models: tens to a few hundred KB per run, small enough to commit,
     so a table can be regenerated and extended with more seeds after the benchmark folder is gone
     (``report dest new_bench``).
@@ -522,6 +523,13 @@ def archive_benchmark(bench: str, dest: str) -> List[str]:
                        paths.checkpoint_scores):
             if os.path.isfile(source):
                 _copy_atomic(source, os.path.join(dest, relative, os.path.basename(source)))
+        for earlier in paths.chain()[:-1]:  # a resumed cell's first parts: their statistics, for plot --key
+            part = os.path.relpath(earlier, bench)
+            if part.startswith(os.pardir):
+                continue
+            for source in (RunPaths(earlier, "").args, RunPaths(earlier, "").progress):
+                if os.path.isfile(source):
+                    _copy_atomic(source, os.path.join(dest, part, os.path.basename(source)))
         cell_state = os.path.join(run_log_folder(paths), CELL_STATE)
         if os.path.isfile(cell_state):
             _copy_atomic(cell_state, os.path.join(dest, os.path.dirname(os.path.dirname(relative)), CELL_STATE))

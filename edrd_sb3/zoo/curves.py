@@ -33,6 +33,7 @@ class Curve:
     source: str  # "evaluations", "monitor" or "progress"
     reward: Optional[str]
     final: Optional[Tuple[float, float, float]] = None  # train's final evaluation: (timesteps, mean, std)
+    folder: Optional[str] = None  # the log folder it came from, where several are plotted together
 
 
 def final_evaluation(paths: RunPaths, last_timesteps: float) -> Optional[Tuple[float, float, float]]:
@@ -138,10 +139,10 @@ def load_progress(paths: RunPaths) -> Dict[str, np.ndarray]:
             f"{paths.root} has no progress.csv (runs write it since 2026-12-21); train it again to plot its statistics."
         )
     columns = read_progress(paths.progress)
-    parent = paths.read_args().get("continues_run")
-    if parent is None or not os.path.isfile(RunPaths(str(parent), "").progress) or PROGRESS_TIMESTEPS not in columns:
+    parent = paths.continued_run()
+    if parent is None or not os.path.isfile(RunPaths(parent, "").progress) or PROGRESS_TIMESTEPS not in columns:
         return columns
-    earlier = load_progress(RunPaths(str(parent), ""))
+    earlier = load_progress(RunPaths(parent, ""))
     start = columns[PROGRESS_TIMESTEPS][0] if len(columns[PROGRESS_TIMESTEPS]) else np.inf
     keep = earlier.get(PROGRESS_TIMESTEPS, np.zeros(0)) < start
     n_keep = int(keep.sum())
@@ -171,15 +172,17 @@ def superseded_runs(runs: Dict[int, RunPaths]) -> Dict[int, int]:
     by_root = {os.path.abspath(paths.root): run_id for run_id, paths in runs.items()}
     continued: Dict[int, int] = {}
     for run_id, paths in runs.items():
-        parent = paths.read_args().get("continues_run")
-        if parent is not None and os.path.abspath(parent) in by_root:
-            continued[by_root[os.path.abspath(parent)]] = run_id
+        parent = paths.continued_run()
+        if parent in by_root:
+            continued[by_root[parent]] = run_id
     return continued
 
 
 def group_label(curve: Curve, group_by: str, several_algos: bool) -> str:
     """The legend entry a run belongs to."""
     run = f"{curve.algo} run {curve.run_id}" if several_algos else f"run {curve.run_id}"
+    if curve.folder is not None:
+        run = f"{curve.folder} {run}"
     if group_by == "reward":
         label = curve.reward if curve.reward is not None else run
         if several_algos and curve.reward is not None:

@@ -110,14 +110,27 @@ class RunPaths:
         """The command-line arguments in :attr:`args` (empty when missing)."""
         return read_run_yaml(self.args)
 
-    def chain(self) -> List[str]:
-        """The run folders of this run's history, oldest first: the runs it continues (``train -i``, ``continues_run``
-        in :attr:`args`) that still exist, then this one."""
-        roots = [os.path.abspath(self.root)]
+    def continued_run(self) -> Optional[str]:
+        """The folder of the run this one continues (``train -i``, ``continues_run`` in :attr:`args`): the sibling
+        of that name when there is one (the two moved together, e.g. into a benchmark archive), else the recorded
+        path if it still exists; ``None`` for a fresh run or a predecessor that is gone."""
         parent = self.read_args().get("continues_run")
-        while parent is not None and os.path.isdir(str(parent)) and os.path.abspath(str(parent)) not in roots:
-            roots.insert(0, os.path.abspath(str(parent)))
-            parent = RunPaths(str(parent), "").read_args().get("continues_run")
+        if parent is None:
+            return None
+        sibling = os.path.join(os.path.dirname(os.path.abspath(self.root)), os.path.basename(os.path.normpath(str(parent))))
+        for candidate in (sibling, os.path.abspath(str(parent))):
+            if os.path.isdir(candidate) and candidate != os.path.abspath(self.root):
+                return candidate
+        return None
+
+    def chain(self) -> List[str]:
+        """The run folders of this run's history, oldest first: the runs it continues (:meth:`continued_run`)
+        that still exist, then this one."""
+        roots = [os.path.abspath(self.root)]
+        parent = self.continued_run()
+        while parent is not None and parent not in roots:
+            roots.insert(0, parent)
+            parent = RunPaths(parent, "").continued_run()
         return roots
 
     @property
