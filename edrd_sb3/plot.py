@@ -57,9 +57,10 @@ def make_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def load_curves(args: argparse.Namespace, algos: List[str], key: Optional[str]) -> List[Curve]:
+def load_curves(args: argparse.Namespace, algos: List[str], key: Optional[str], say_continued: bool = True) -> List[Curve]:
     """The curve of every run of ``algos`` on ``args.env``: the team return (``key`` None) or a ``progress.csv``
-    column; runs without one are skipped with a line saying why, a key no run has raises its ``KeyError``."""
+    column; runs without one are skipped with a line saying why, a key no run has raises its ``KeyError``.
+    A run continued by another is left out (the later run's curve holds it), with a line if ``say_continued``."""
     curves: List[Curve] = []
     missing_key: Optional[KeyError] = None
     folders = args.log_folder
@@ -71,7 +72,8 @@ def load_curves(args: argparse.Namespace, algos: List[str], key: Optional[str]) 
         continued = superseded_runs(runs)
         for run_id, paths in runs.items():
             if run_id in continued:
-                print(f"{paths.root} was continued by run {continued[run_id]} (-i), whose curve includes it.")
+                if say_continued:
+                    print(f"{paths.root} was continued by run {continued[run_id]} (-i), whose curve includes it.")
                 continue
             try:
                 if key is None:
@@ -103,8 +105,8 @@ def main(argv: Optional[Sequence[str]] = None) -> str:
     keys: List[Optional[str]] = list(args.key) if args.key else [None]
     panels: List[Tuple[str, Dict[str, List[Curve]]]] = []
     n_runs = 0
-    for key in keys:
-        curves = load_curves(args, algos, key)
+    for i, key in enumerate(keys):
+        curves = load_curves(args, algos, key, say_continued=i == 0)
         n_runs = max(n_runs, len(curves))
         groups: Dict[str, List[Curve]] = {}
         for curve in curves:

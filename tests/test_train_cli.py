@@ -140,8 +140,10 @@ def test_a_continued_run_holds_the_whole_learning_curve_and_plot_shows_it_once(t
     assert d_agent.team_return[:2].tolist() == curves.load_progress_curve(runs[1], 1, "ppo", "edrd/d_agent").team_return.tolist()
     from edrd_sb3 import plot
 
+    capsys.readouterr()
     png = plot.main(["-f", str(tmp_path), "--algo", "ppo", "--env", "spread", "--key", "edrd/d_agent", "edrd/share/0",
                      "-o", str(tmp_path / "d.png")])
+    assert capsys.readouterr().out.count("was continued by run 2") == 1  # said once, not once per panel
     from PIL import Image
 
     one = plot.main(["-f", str(tmp_path), "--algo", "ppo", "--env", "spread", "-o", str(tmp_path / "r.png")])
