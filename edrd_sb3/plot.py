@@ -44,7 +44,7 @@ def make_parser() -> argparse.ArgumentParser:
         "--import", dest="imports", action="append", default=[], metavar="MODULE",
         help="import this module (which registers envs) first; the runs' own --import modules are imported anyway",
     )
-    parser.add_argument("--exp-ids", type=int, nargs="*", default=None, help="run ids (default: every run)")
+    parser.add_argument("--exp-ids", type=int, nargs="*", default=None, help="run ids, in each -f folder (default: every run)")
     parser.add_argument("--group-by", choices=GROUP_BY, default="reward",
                         help="runs with the same reward mode (args.yml 'reward') / algo are seeds of one curve")
     parser.add_argument("--labels", nargs="*", default=None, help="legend labels, one per curve in order")
