@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 64.29666666666667
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3_park/formation-64-0.15-rmappo-edrd-s1/rmappo/formation-64-0.15_1
+seed: 1
+status: done
+updated: '2026-12-24T23:39:27Z'
+variant: default
+variant_args: []
+wall_time_s: 1492.7

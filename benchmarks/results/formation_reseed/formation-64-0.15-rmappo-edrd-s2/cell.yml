@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-64-0.15
+executor: local
+final_mean_team_return: 50.98666666666665
+n_demos: null
+reward: edrd
+run_folder: /work/bench/formation_table3_park/formation-64-0.15-rmappo-edrd-s2/rmappo/formation-64-0.15_1
+seed: 2
+status: done
+updated: '2026-12-24T23:21:01Z'
+variant: default
+variant_args: []
+wall_time_s: 1393.8

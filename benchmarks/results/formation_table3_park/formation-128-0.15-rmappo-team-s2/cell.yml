@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-128-0.15
+executor: local
+final_mean_team_return: 206.50666666666663
+n_demos: null
+reward: team
+run_folder: /work/bench/formation_table3_park/formation-128-0.15-rmappo-team-s2/rmappo/formation-128-0.15_1
+seed: 2
+status: done
+updated: '2026-12-24T23:14:07Z'
+variant: default
+variant_args: []
+wall_time_s: 3491.3
