@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-8m
+executor: local
+final_mean_team_return: 1.7507812629337423
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-8m-mappo-team-s1/mappo/smax-8m_1
+seed: 1
+status: done
+updated: '2026-12-25T00:12:28Z'
+variant: default
+variant_args: []
+wall_time_s: 3067.0

@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-8m
+executor: local
+final_mean_team_return: 1.7890625033760443
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-8m-mappo-team-s2/mappo/smax-8m_1
+seed: 2
+status: done
+updated: '2026-12-25T00:34:14Z'
+variant: default
+variant_args: []
+wall_time_s: 3271.5
