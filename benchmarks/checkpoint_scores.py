@@ -65,8 +65,8 @@ def snapshots(
     checkpoint, then best, then final; a continued run's checkpoints come from every part of its history
     (:meth:`RunPaths.chain`), a later part's where two saved the same timestep. Snapshots whose model is gone (an
     archive keeps no models) come from the ``kept`` score records instead (model file ``None``)."""
-    by_steps = {}
-    for root in paths.chain():
+    by_steps, chain = {}, paths.chain()
+    for root in chain:
         for path in RunPaths(root, paths.env).checkpoints():
             by_steps[int(CHECKPOINT_STEPS.search(path).group(1))] = (root, path)
     found = [(f"checkpoint {steps}", steps, root, ["--load-checkpoint", str(steps)], path)
@@ -76,17 +76,17 @@ def snapshots(
     if os.path.isfile(paths.final_model):
         found.append(("final model", None, paths.root, [], paths.final_model))
     parent, live = os.path.dirname(paths.root), {label for label, *_ in found}
-    found += [(r["label"], r["steps"], os.path.join(parent, r["part"]), [], None) for r in kept_snapshots(paths, kept)
+    found += [(r["label"], r["steps"], os.path.join(parent, r["part"]), [], None) for r in kept_snapshots(paths, chain, kept)
               if r["label"] not in live and (with_best or r["label"] != "best_model.zip")]
     order = {"best_model.zip": 1, "final model": 2}
     found.sort(key=lambda snapshot: (order.get(snapshot[0], 0), snapshot[1] or 0))
     return found
 
 
-def kept_snapshots(paths: RunPaths, kept: Sequence[Dict[str, Any]]) -> List[Dict[str, Any]]:
+def kept_snapshots(paths: RunPaths, chain: Sequence[str], kept: Sequence[Dict[str, Any]]) -> List[Dict[str, Any]]:
     """The score records that stand for snapshots by the same rules as live models: one per checkpoint timestep
-    (the latest part of the history that saved it), the best and final models of the run's own (last) part only."""
-    rank = {os.path.basename(root): i for i, root in enumerate(paths.chain())}
+    (the latest part of the history ``chain`` that saved it), the best and final models of the run's own (last) part only."""
+    rank = {os.path.basename(root): i for i, root in enumerate(chain)}
     own = os.path.basename(paths.root)
     by_steps: Dict[int, Dict[str, Any]] = {}
     models = []

@@ -527,7 +527,8 @@ def archive_benchmark(bench: str, dest: str) -> List[str]:
             part = os.path.relpath(earlier, bench)
             if part.startswith(os.pardir):
                 continue
-            for source in (RunPaths(earlier, "").args, RunPaths(earlier, "").progress):
+            earlier_paths = RunPaths(earlier, "")
+            for source in (earlier_paths.args, earlier_paths.progress):
                 if os.path.isfile(source):
                     _copy_atomic(source, os.path.join(dest, part, os.path.basename(source)))
         cell_state = os.path.join(run_log_folder(paths), CELL_STATE)
