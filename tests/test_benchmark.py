@@ -527,7 +527,7 @@ def test_report_prints_env_metrics_and_the_grids_published_numbers(tmp_path):
         bm.grid_from_dict({"envs": ["spread"], "reference": {"values": {"spread": {"MAPPO": {"success": "90%"}}}}})
 
 
-@pytest.mark.parametrize("name, cells", [("formation_table3", 54), ("formation_large", 36), ("formation_fig7", 24), ("formation_fig7_32", 24), ("spread_mappo", 20), ("recurrent_mappo", 24), ("recurrent_spread_tuned", 12), ("spread_optuna_best", 18), ("spread_mappo_optuna", 10), ("formation_uncertain_d", 16), ("formation_budget", 6), ("smax_uncertain_d", 9), ("formation_fresh_maps", 6), ("formation_park", 6), ("formation_goal_reward", 6), ("formation_feature_std", 6), ("smax_dead_pairs", 9)])
+@pytest.mark.parametrize("name, cells", [("formation_table3", 54), ("formation_large", 36), ("formation_fig7", 24), ("formation_fig7_32", 24), ("spread_mappo", 20), ("recurrent_mappo", 24), ("recurrent_spread_tuned", 12), ("spread_optuna_best", 18), ("spread_mappo_optuna", 10), ("formation_uncertain_d", 16), ("formation_budget", 6), ("smax_uncertain_d", 9), ("formation_fresh_maps", 6), ("formation_park", 6), ("formation_goal_reward", 6), ("formation_feature_std", 6), ("smax_dead_pairs", 9), ("smax_main", 27), ("smax_5m_vs_6m", 9)])
 def test_shipped_grids_load_with_zoo_entries_and_the_papers_numbers(name, cells):
     from edrd_sb3.envs.registry import get_env_spec
     from edrd_sb3.zoo import hyperparams as hp
