@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-5m_vs_6m
+executor: local
+final_mean_team_return: 0.7531250359024853
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_5m_vs_6m/smax-5m_vs_6m-mappo-team-s0/mappo/smax-5m_vs_6m_1
+seed: 0
+status: done
+updated: '2026-12-25T03:13:14Z'
+variant: default
+variant_args: []
+wall_time_s: 2203.0

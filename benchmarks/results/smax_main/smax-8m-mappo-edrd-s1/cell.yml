@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 2
+env: smax-8m
+executor: local
+final_mean_team_return: 1.394531256693881
+n_demos: null
+reward: edrd
+run_folder: /work/bench/smax_main/smax-8m-mappo-edrd-s1/mappo/smax-8m_2
+seed: 1
+status: done
+updated: '2026-12-25T01:29:33Z'
+variant: default
+variant_args: []
+wall_time_s: 3493.4

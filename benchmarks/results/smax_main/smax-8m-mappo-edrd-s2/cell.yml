@@ -1,0 +1,14 @@
+algo: mappo
+attempts: 1
+env: smax-8m
+executor: local
+final_mean_team_return: 1.2601562587660737
+n_demos: null
+reward: edrd
+run_folder: /work/bench/smax_main/smax-8m-mappo-edrd-s2/mappo/smax-8m_1
+seed: 2
+status: done
+updated: '2026-12-25T01:48:20Z'
+variant: default
+variant_args: []
+wall_time_s: 3220.3

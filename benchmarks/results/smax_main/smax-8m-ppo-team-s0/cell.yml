@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: smax-8m
+executor: local
+final_mean_team_return: 1.7874999963096343
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-8m-ppo-team-s0/ppo/smax-8m_1
+seed: 0
+status: done
+updated: '2026-12-25T02:18:13Z'
+variant: default
+variant_args: []
+wall_time_s: 2894.7

@@ -1,0 +1,14 @@
+algo: ppo
+attempts: 1
+env: smax-8m
+executor: local
+final_mean_team_return: 1.5437500127591193
+n_demos: null
+reward: team
+run_folder: /work/bench/smax_main/smax-8m-ppo-team-s1/ppo/smax-8m_1
+seed: 1
+status: done
+updated: '2026-12-25T02:36:05Z'
+variant: default
+variant_args: []
+wall_time_s: 2839.7
