@@ -17,6 +17,7 @@ from edrd_sb3.core.decomposition import potential_shaping
 from edrd_sb3.core.schedules import EXPONENTIAL_FLOOR, decay_weight, next_roll_in_horizon
 from edrd_sb3.data.recorder import collect_demonstrations
 from edrd_sb3.envs.registry import get_env_spec
+from edrd_sb3.sb3.callbacks import EDRDCallback
 from edrd_sb3.sb3.demo_loss import DemoLossCallback, demonstration_windows
 from edrd_sb3.sb3.roll_in import RollInCallback, RollInEnv, RollInSchedule, _roll_in_envs, attach_roll_in, roll_in_wrapper
 from edrd_sb3.sb3.vec_env import PettingZooVecEnv, find_wrapper
@@ -182,6 +183,33 @@ def test_train_runs_the_potential_mode_from_the_cli(tmp_path):
     (run,) = (tmp_path / "ppo").iterdir()
     config = (run / "config.yml").read_text()
     assert "shaping_coef" in config and "potential" in config
+
+
+def test_the_additive_form_pays_r_over_n_plus_a_bonus_that_fades_out_with_the_run(spread_demos):
+    """``--reward uniform`` with a linearly fading bonus: R / n + eta_t zeta_i, eta_t = 0 after half the run."""
+    venv, layout = make_vec_env("spread", n_envs=2, seed=0)
+    wrapper = EDRDRewardWrapper(
+        venv, spread_demos, layout=layout, mode="uniform", bonus_coef=0.5, bonus_decay="linear", bonus_until=0.5, seed=0
+    )
+    model = PPO("MlpPolicy", wrapper, n_steps=16, batch_size=96, n_epochs=1, seed=0, device="cpu")
+    seen = []  # (progress at the rollout start, mean of r_i - R / n over the rollout)
+
+    class Probe(EDRDCallback):
+        def _on_rollout_start(self):
+            super()._on_rollout_start()
+            seen.append([1.0 - self.model._current_progress_remaining, []])
+
+        def _on_step(self):
+            team = np.array([info["team_reward"] for info in self.locals["infos"]])
+            seen[-1][1].append(np.mean(self.locals["rewards"] - team / layout.n_agents))
+            return True
+
+    model.learn(96 * 4, callback=Probe(n_updates=1, batch_size=32))
+    bonuses = [float(np.mean(b)) for _, b in seen]
+    assert [progress for progress, _ in seen] == pytest.approx([0.0, 0.25, 0.5, 0.75])
+    assert bonuses[0] > 0 and bonuses[1] > 0  # zeta_i > 0 while the weight is 0.5 and 0.25
+    assert bonuses[2] == pytest.approx(0.0, abs=1e-6) and bonuses[3] == pytest.approx(0.0, abs=1e-6)
+    assert wrapper.bonus_coef_now == 0.0
 
 
 @pytest.mark.slow

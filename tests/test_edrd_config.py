@@ -57,7 +57,7 @@ def test_every_setting_reaches_a_constructor_that_takes_it_with_that_default():
 
 def test_the_ablations_are_a_group_spelled_in_the_block():
     assert set(settings.defaults(ec.EDRDAblations)) == {
-        "sign_aware", "loss", "min_feature_std", "uniform_mix", "bonus_coef", "dead_shares", "dead_expert_pairs",
+        "sign_aware", "loss", "min_feature_std", "uniform_mix", "dead_shares", "dead_expert_pairs",
         "train_until", "max_accuracy",
     }
     config = settings.read_block(ec.EDRDConfig, "edrd", {"uniform_mix": 0.5, "n_updates": 20})

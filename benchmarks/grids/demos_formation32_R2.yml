@@ -7,7 +7,7 @@
 #   python -m edrd_sb3.benchmark report bench/demos_formation32_R2 --score success --curve-metric success
 envs: [formation-32-0.05]
 algos: [rmappo]
-rewards: [potential, team]
+rewards: [potential, team, uniform]
 seeds: [0]
 train_args: [--verbose, "0", --save-freq, "500000", --env-kwargs, "park_on_goal:True", "reward_preset:R2"]
 variants:
@@ -21,3 +21,8 @@ variants:
   # demonstration loss: coef 1 decaying linearly to 0 at half the run
   - {name: kick, rewards: [team], args: [-params, "demo_loss.coef:1.0"]}
   - {name: rollin_kick, rewards: [team], args: [-params, "roll_in.enabled:True", "demo_loss.coef:1.0"]}
+  # the demonstration loss on top of the BC warm start, and held at its weight the whole run
+  - {name: bc_kick, rewards: [team], args: [--bc-epochs, "100", -params, "demo_loss.coef:1.0"]}
+  - {name: kick_const, rewards: [team], args: [-params, "demo_loss.coef:1.0", "demo_loss.decay:constant", "demo_loss.until:1.0"]}
+  # the additive form of the paper's D: R / n + eta_t zeta_i, eta fading linearly from 0.1 to 0 at half the run
+  - {name: additive, rewards: [uniform], args: [-params, "edrd.bonus_coef:0.1", "edrd.bonus_decay:linear", "edrd.bonus_until:0.5"]}

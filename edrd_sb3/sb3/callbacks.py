@@ -33,7 +33,8 @@ class EDRDCallback(BaseCallback):
     pairs (label 1). Logs under ``edrd/``: ``loss``, ``expert_accuracy``, ``agent_accuracy``,
     ``d_expert``, ``d_agent`` (``<name>/<type>`` when agents are heterogeneous), and what the rollout's shares were:
     ``share_entropy``, ``share_min``, ``share/<agent>`` and ``d_policy`` (the mean D they were computed from; still
-    logged once ``train_until`` has frozen D).
+    logged once ``train_until`` has frozen D). At every rollout start it moves the wrapper's imitation-bonus schedule
+    to the run's progress (``bonus_decay``; logged as ``edrd/bonus_coef`` while a bonus is on).
     Works unchanged with PPO, A2C and sb3-contrib's RecurrentPPO.
 
     :param n_updates: discriminator steps per agent type per rollout
@@ -73,6 +74,7 @@ class EDRDCallback(BaseCallback):
         self.train_until = train_until
         self.max_accuracy = max_accuracy
         self.save_path = save_path
+        self.wrapper: Optional[EDRDRewardWrapper] = None
         self.reward_model: Optional[EDRDRewardModel] = None
         self.n_rollouts = 0
         self.last_metrics: Dict[str, float] = {}
@@ -84,6 +86,7 @@ class EDRDCallback(BaseCallback):
                 "EDRDCallback found no EDRDRewardWrapper in the model's env. Wrap the VecEnv before creating "
                 "the model: venv = EDRDRewardWrapper(venv, demonstrations) (below VecNormalize, if any)."
             )
+        self.wrapper = wrapper
         self.reward_model = wrapper.reward_model if wrapper.uses_discriminator else None
         if self.reward_model is not None and self.learning_rate is not None and not callable(self.learning_rate):
             self.reward_model.set_learning_rate(self.learning_rate)
@@ -101,6 +104,8 @@ class EDRDCallback(BaseCallback):
         return self.train_until is not None and self.model.num_timesteps >= self.train_until
 
     def _on_rollout_start(self) -> None:
+        assert self.wrapper is not None
+        self.wrapper.set_progress(1.0 - progress_remaining(self.model))
         if self.reward_model is not None:
             self.reward_model.keep_pairs = not self.frozen  # a frozen D needs no pairs
 
@@ -123,6 +128,8 @@ class EDRDCallback(BaseCallback):
             if learning_rate is not None:
                 metrics["learning_rate"] = learning_rate
         metrics.update(self.reward_model.pop_share_statistics())
+        if self.wrapper is not None and self.wrapper.bonus_coef:
+            metrics["bonus_coef"] = self.wrapper.bonus_coef_now
         for key, value in metrics.items():
             self.logger.record(f"edrd/{key}", value)
         self.last_metrics = metrics

@@ -22,6 +22,7 @@ from edrd_sb3.core.decomposition import (
 )
 from edrd_sb3.core.layout import TeamLayout, make_layout
 from edrd_sb3.core.reward_model import EDRDRewardModel
+from edrd_sb3.core.schedules import check_decay, decay_weight
 from edrd_sb3.envs.action_mask import strip_action_mask, unmasked_space
 from edrd_sb3.data.demonstrations import Demonstrations, load_demonstrations, validate_demonstrations
 from edrd_sb3.sb3.vec_env import DEFAULT_TEAM_REDUCTION, PettingZooVecEnv, active_mask, find_wrapper, team_rewards
@@ -140,7 +141,12 @@ class EDRDRewardWrapper(VecEnvWrapper):
         ``"gail"`` (r_i = -log(1 - D_i), team reward ignored)
     :param sign_aware: when R < 0 split by blame (least expert-like agent pays most) instead of
         literal eq. 20; see :func:`edrd_sb3.core.decomposition.reward_shares`
-    :param bonus_coef: adds ``bonus_coef * zeta_i`` to every reward (0: shares sum exactly to R)
+    :param bonus_coef: adds ``bonus_coef * zeta_i`` to every reward (0: shares sum exactly to R); with
+        ``mode="uniform"`` this is the additive form of EDRD, ``r_i = R / n + eta_t * zeta_i``
+    :param bonus_decay: how the bonus's weight ``eta_t`` falls from ``bonus_coef`` to 0 at ``bonus_until``
+        (``"constant"``, ``"linear"``, ``"exponential"``; see :func:`edrd_sb3.core.schedules.decay_weight`), so the
+        run can hand over to R alone; :class:`~edrd_sb3.sb3.callbacks.EDRDCallback` moves it along the run
+    :param bonus_until: fraction of the run after which the bonus is 0 (1: never)
     :param team_reduction: how slot rewards make the team reward, ``"mean"`` or ``"sum"``
     :param uniform_mix: with ``mode="edrd"``, the weight of uniform shares mixed into the
         discriminator's (0: the paper's shares; see :func:`edrd_sb3.core.decomposition.mix_with_uniform`)
@@ -170,6 +176,8 @@ class EDRDRewardWrapper(VecEnvWrapper):
         mode: str = "edrd",
         sign_aware: bool = True,
         bonus_coef: float = 0.0,
+        bonus_decay: str = "constant",
+        bonus_until: float = 1.0,
         team_reduction: str = DEFAULT_TEAM_REDUCTION,
         uniform_mix: float = 0.0,
         dead_shares: str = "redistribute",
@@ -195,6 +203,10 @@ class EDRDRewardWrapper(VecEnvWrapper):
         self.mode = mode
         self.sign_aware = sign_aware
         self.bonus_coef = float(bonus_coef)
+        check_decay(bonus_decay, bonus_until)
+        self.bonus_decay = bonus_decay
+        self.bonus_until = float(bonus_until)
+        self.bonus_weight = 1.0  # the schedule's factor at the current rollout (set_progress)
         self.team_reduction = team_reduction
         self.uniform_mix = check_uniform_mix(uniform_mix)  # now, not at the first step
         if dead_shares not in DEAD_SHARES:
@@ -226,6 +238,15 @@ class EDRDRewardWrapper(VecEnvWrapper):
     @property
     def uses_discriminator(self) -> bool:
         return uses_discriminator(self.mode, self.bonus_coef)
+
+    @property
+    def bonus_coef_now(self) -> float:
+        """The imitation bonus's weight ``eta_t`` at the current rollout."""
+        return self.bonus_coef * self.bonus_weight
+
+    def set_progress(self, progress: float) -> None:
+        """Move the bonus's schedule to ``progress`` (the fraction of the run done)."""
+        self.bonus_weight = decay_weight(self.bonus_decay, progress, self.bonus_until)
 
     def state(self) -> Dict[str, Any]:
         """What the next step reads: the slots' last observations and actions, the potentials (mode ``potential``),
@@ -362,9 +383,9 @@ class EDRDRewardWrapper(VecEnvWrapper):
             split = reward_shares(d, team_r, self.sign_aware, active, self.eps, self.uniform_mix)
             self.reward_model.record_shares(split, d)  # D's split among the living, before any drop
             shares = self._drop_dead(split, active)
-            new_rewards = rewards_from_shares(shares, d, team_r, self.bonus_coef, active, self.eps)
+            new_rewards = rewards_from_shares(shares, d, team_r, self.bonus_coef_now, active, self.eps)
         else:  # team or uniform, with an imitation bonus on top
             shares = normalize_weights(np.ones_like(d), active)
             base = self.layout.to_teams(np.asarray(rewards, np.float64)) if self.mode == "team" else shares * team_r[:, None]
-            new_rewards = base + rewards_from_shares(np.zeros_like(d), d, team_r, self.bonus_coef, active, self.eps)
+            new_rewards = base + rewards_from_shares(np.zeros_like(d), d, team_r, self.bonus_coef_now, active, self.eps)
         return new_rewards.reshape(-1), shares.reshape(-1)

@@ -53,6 +53,7 @@ SCHEDULE = Values(
     lambda v: isinstance(v, str) and linear_schedule_start(v) is not None, "a schedule such as lin_3e-4 (3e-4 to 0 over the run)"
 )
 RESULTS = "[results](results.md)"
+UNTIL = number(0, 1, low_open=True)
 
 
 @dataclasses.dataclass
@@ -85,12 +86,6 @@ class EDRDAblations:
         "Mode `edrd`: weight `m` of uniform shares mixed into D's, `alpha_i = (1 - m) zeta_i / sum_j zeta_j + m / n`. "
         f"`0.5` on formation-32-0.15: 0 % success, 98 % collisions, where uniform shares reach 64 % ({RESULTS})",
         number(0, 1), WRAPPER,
-    )
-    bonus_coef: float = setting(
-        _WRAPPER["bonus_coef"],
-        "Adds `bonus_coef * zeta_i` to every reward, in any mode (the rewards then no longer sum to R). `0.3` "
-        f"(20 D updates): −31.3 against the team reward's −30.5 (spread, 1M, BC) ({RESULTS})",
-        number(), WRAPPER,
     )
     dead_shares: str = setting(
         _WRAPPER["dead_shares"],
@@ -145,6 +140,18 @@ class EDRDConfig:
         "searches 0.1–10",
         number(), WRAPPER,
     )
+    bonus_coef: float = setting(
+        _WRAPPER["bonus_coef"],
+        "Adds `eta_t zeta_i` (`eta_0 = bonus_coef`, `zeta_i = -log(1 - D_i)`) to every reward, in any mode (the rewards "
+        "then no longer sum to R); with `--reward uniform` the additive form of EDRD, `R / n + eta_t zeta_i` "
+        f"([demonstrations](demonstrations.md)). `0.3` (20 D updates): −31.3 against the team reward's −30.5 (spread, "
+        f"1M, BC) ({RESULTS})",
+        number(), WRAPPER,
+    )
+    bonus_decay: str = setting(
+        _WRAPPER["bonus_decay"], "How the bonus's weight `eta_t` falls from `bonus_coef` to 0 at `bonus_until`", one_of(DECAYS), WRAPPER
+    )
+    bonus_until: float = setting(_WRAPPER["bonus_until"], "Fraction of the run after which the bonus is 0", UNTIL, WRAPPER)
     net_arch: List[int] = setting(_D["net_arch"], "D's hidden layers (one MLP per agent type; paper: two of 64)", layer_widths(), REWARD_MODEL)
     learning_rate: Union[float, str] = setting(
         _D["learning_rate"],
@@ -189,7 +196,6 @@ class BCConfig:
 
 _DEMO_LOSS = signature_defaults(DemoLossCallback.__init__)
 _ROLL_IN = signature_defaults(RollInSchedule.__init__)
-UNTIL = number(0, 1, low_open=True)
 
 
 @dataclasses.dataclass
