@@ -692,6 +692,9 @@ def test_the_search_space_holds_the_settings_of_the_mechanisms_a_run_switches_on
     shaped = sampled("edrd.mode:'potential'", fixed=["edrd.shaping_coef"])
     assert "edrd.shaping_coef" not in shaped  # fixed with -params: not searched
     assert 0.1 <= sampled("edrd.mode:'potential'")["edrd.shaping_coef"] <= 10.0
+    additive = sampled("edrd.mode:'uniform'", "edrd.bonus_coef:0.1")
+    assert {"edrd.bonus_coef", "edrd.bonus_decay", "edrd.bonus_until"} <= set(additive)
+    assert 0.01 <= additive["edrd.bonus_coef"] <= 1.0  # never 0: the search keeps the bonus on
 
 
 def test_ray_only_flags_and_retries_are_checked_before_anything_runs(tmp_path, monkeypatch, capsys):

@@ -99,21 +99,22 @@ def sample_a2c(trial: Any) -> Dict[str, Any]:
 
 
 def sample_edrd(trial: Any) -> Dict[str, Any]:
-    """The ``edrd:`` block: discriminator learning rate, updates per rollout, R1 penalty, label smoothing, loss, bonus, sign rule."""
+    """The ``edrd:`` block: discriminator learning rate, updates per rollout, R1 penalty, label smoothing, loss, sign rule.
+    The imitation bonus is a mechanism of its own (:func:`sample_mechanisms`)."""
     return {
         "edrd.learning_rate": trial.suggest_float("edrd.learning_rate", 1e-5, 1e-3, log=True),
         "edrd.n_updates": trial.suggest_categorical("edrd.n_updates", [1, 2, 5, 10, 20]),
         "edrd.grad_penalty": trial.suggest_categorical("edrd.grad_penalty", [0.0, 0.1, 1.0, 10.0]),
         "edrd.label_smoothing": trial.suggest_categorical("edrd.label_smoothing", [0.0, 0.1, 0.25]),
         "edrd.loss": trial.suggest_categorical("edrd.loss", ["least_squares", "bce"]),
-        "edrd.bonus_coef": trial.suggest_categorical("edrd.bonus_coef", [0.0, 0.01, 0.1]),
         "edrd.sign_aware": trial.suggest_categorical("edrd.sign_aware", [True, False]),
     }
 
 
 def sample_mechanisms(trial: Any, hyperparams: Dict[str, Any]) -> Dict[str, Any]:
     """The settings of the demonstration mechanisms the run switches on (docs/demonstrations.md): shaping weight,
-    demonstration-loss weight and fade, roll-in target and deadline. A search never switches one on or off."""
+    demonstration-loss weight and fade, roll-in target and deadline, the additive bonus's weight and fade. A search
+    never switches one on or off."""
     params: Dict[str, Any] = {}
     if hyperparams["edrd"]["mode"] in STATE_ONLY_MODES:
         params["edrd.shaping_coef"] = trial.suggest_float("edrd.shaping_coef", 0.1, 10.0, log=True)
@@ -121,6 +122,10 @@ def sample_mechanisms(trial: Any, hyperparams: Dict[str, Any]) -> Dict[str, Any]
         params["demo_loss.coef"] = trial.suggest_float("demo_loss.coef", 0.05, 5.0, log=True)
         params["demo_loss.decay"] = trial.suggest_categorical("demo_loss.decay", list(DECAYS))
         params["demo_loss.until"] = trial.suggest_categorical("demo_loss.until", [0.25, 0.5, 0.75, 1.0])
+    if float(hyperparams["edrd"]["bonus_coef"]) > 0:
+        params["edrd.bonus_coef"] = trial.suggest_float("edrd.bonus_coef", 0.01, 1.0, log=True)
+        params["edrd.bonus_decay"] = trial.suggest_categorical("edrd.bonus_decay", list(DECAYS))
+        params["edrd.bonus_until"] = trial.suggest_categorical("edrd.bonus_until", [0.25, 0.5, 0.75, 1.0])
     if hyperparams["roll_in"]["enabled"]:
         params["roll_in.target"] = trial.suggest_categorical("roll_in.target", [0.2, 0.35, 0.5, 0.7])
         params["roll_in.until"] = trial.suggest_categorical("roll_in.until", [0.5, 0.75, 0.9])
