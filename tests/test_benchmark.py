@@ -278,6 +278,21 @@ def test_report_statistics_on_a_fixture(tmp_path):
     assert os.path.join(str(tmp_path / "m"), "curves_spread_ppo_collisions.png") in out["files"]["plots"]
 
 
+def test_a_roll_in_run_is_left_out_of_the_learning_curve_mean_not_cutting_the_others_short():
+    # a roll-in run's evaluations count the learner's timesteps alone, so its curve ends at a third of the budget
+    full, short = np.arange(0, 600_001, 100_000), np.arange(0, 200_001, 100_000)
+
+    def run(variant, t, y, guide=None):
+        row = {"reward": "team", "variant": variant, "seed": 0, "timesteps": int(t[-1]), "guide_timesteps": guide}
+        return report.Run(row, {"timesteps": t, "results": np.asarray(y, float)})
+
+    methods = {"team + team": [run("team", full, [0, 0, 0, 0.2, 0.4, 0.4, 0.6])],
+               "team + rollin": [run("rollin", short, [0, 0, 0], guide=400_000)]}
+    assert [r.row["variant"] for r in report.guided_runs([r for rs in methods.values() for r in rs])] == ["rollin"]
+    means = report.curve_means(methods)
+    assert means["team + team"] == pytest.approx([1.6 / 7]) and len(means["team + rollin"]) == 0
+
+
 def test_archive_keeps_the_table_and_merges_with_new_seeds(tmp_path, capsys):
     bench, later = str(tmp_path / "bench"), str(tmp_path / "later")
     for seed in range(2):

@@ -77,6 +77,7 @@ def find_runs(bench: str) -> List[Run]:
             "commit": summary.get("commit"),
             "run_folder": os.path.relpath(folder, bench),
             "final_eval_maps": summary.get("final_eval_maps"),
+            "guide_timesteps": summary.get("guide_timesteps"),
         }
         for name, stats in sorted((summary.get("final_metrics") or {}).items()):
             row[f"final_mean_{name}"] = stats.get("mean")
@@ -234,20 +235,29 @@ def method_statistics(
     return stats
 
 
+def guided_runs(runs: Sequence[Run]) -> List[Run]:
+    """The runs a roll-in guide played part of: their periodic evaluations sit at the learner's timesteps, not at
+    the env steps (learner + guide) the budget counts, so their curves end early and are not on the others' axis."""
+    return [r for r in runs if r.row.get("guide_timesteps")]
+
+
 def curve_means(methods: Mapping[str, Sequence[Run]], key: str = "results") -> Dict[str, np.ndarray]:
     """
     Method -> each run's mean of ``key`` over the periodic evaluations at the times every run of ``methods``
-    has (the learning curve's area divided by its length; higher = learnt sooner); ``{}`` when a run has no
-    curve (the table then leaves the column out).
+    has (the learning curve's area divided by its length; higher = learnt sooner), leaving out the
+    :func:`early_curves` (a method with only those gets an empty array); ``{}`` when a run has no curve (the table
+    then leaves the column out).
     """
     runs = [r for rs in methods.values() for r in rs]
     if any(not r.curve or key not in r.curve or not len(r.curve.get("timesteps", [])) for r in runs):
         return {}
-    timesteps, matrix = _curve_matrix(runs, key)  # one row per run, in the order of ``runs``
+    guided = {id(r) for r in guided_runs(runs)}
+    kept = {method: [r for r in rs if id(r) not in guided] for method, rs in methods.items()}
+    timesteps, matrix = _curve_matrix([r for rs in kept.values() for r in rs], key)  # one row per kept run
     if not len(timesteps):
         return {}
     means, start = {}, 0
-    for method, rs in methods.items():
+    for method, rs in kept.items():
         means[method] = matrix[start : start + len(rs)].mean(axis=1)
         start += len(rs)
     return means
@@ -334,9 +344,15 @@ def _statistics_table(methods: Mapping[str, Sequence[Run]], score_key: str, curv
             poi += f" vs {references[method]}"
         wall = np.mean([float(r.row["wall_time_s"] or np.nan) for r in rs])
         seeds = ",".join(str(r.row["seed"]) for r in rs)
-        curve = f" {speed[method].mean():.2f} ± {speed[method].std():.2f} |" if speed else ""
+        curve = "" if not speed else f" {speed[method].mean():.2f} ± {speed[method].std():.2f} |" if len(speed[method]) else " – |"
         lines.append(f"| {method} | {s['n']} ({seeds}) | {_ci(s['mean'], s['mean_ci'])} | "
                      f"{_ci(s['iqm'], s['iqm_ci'])} | {poi} |{curve} {wall:.0f} s |")
+    runs = [r for rs in methods.values() for r in rs]
+    guided = guided_runs(runs) if speed else []
+    if guided:
+        cut = ", ".join(f"{r.method} s{r.row['seed']} (learner {r.row['timesteps']:,} + guide {r.row['guide_timesteps']:,})" for r in guided)
+        lines += ["", "Left out of the learning-curve mean, their evaluations counting the learner's timesteps alone: "
+                  f"{cut}."]
     return lines + [""]
 
 
