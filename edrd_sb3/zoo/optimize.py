@@ -184,12 +184,17 @@ def check_driver(url: str) -> None:
         ) from err
 
 
+def is_database_url(url: Optional[str]) -> bool:
+    """Whether ``--storage`` names a database (an SQLAlchemy URL) rather than a journal file."""
+    return url is not None and "://" in url
+
+
 def make_storage(url: Optional[str], grace_period: int = HEARTBEAT_GRACE_PERIOD) -> Any:
-    """``None`` (in memory), an RDB URL (contains ``://``) with a heartbeat, else a journal file path."""
+    """``None`` (in memory), a database URL (:func:`is_database_url`) with a heartbeat, else a journal file path."""
     if url is None:
         return None
     storages = require("optuna.storages", "hpo")
-    if "://" in url:
+    if is_database_url(url):
         url = storage_url(url)
         check_driver(url)
         with warnings.catch_warnings():  # "heartbeat_interval is an experimental feature" on every start
@@ -440,8 +445,7 @@ def optimize(args: argparse.Namespace, argv: Sequence[str]) -> Dict[str, Any]:
 
     interrupted: Optional[str] = None
     try:
-        rdb = args.storage is not None and "://" in args.storage
-        with StaleTrialReaper(study, heartbeat_interval(grace_period) if rdb else None):
+        with StaleTrialReaper(study, heartbeat_interval(grace_period) if is_database_url(args.storage) else None):
             study.optimize(objective, n_trials=int(args.n_trials), gc_after_trial=True)
     except TrialInterrupted as stop:
         interrupted, stopped_trial = stop.args
