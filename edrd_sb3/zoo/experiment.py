@@ -397,8 +397,11 @@ class ExperimentManager:
         args = self.args
         spec = get_env_spec(args.env)
         self.roll_in = RollInSchedule(**settings, seed=args.seed)
-        # a snapshot with a training state brings the env copies back with the schedule they shared (in learn)
-        restored_later = self.resume is not None and self.resume.snapshot.training_state is not None
+        # a snapshot with a training state brings the env copies back with the schedule they shared (in learn),
+        # unless these copies cannot be restored (SMAX keeps its episodes in JAX): then roll_in.json continues it
+        restored_later = (
+            self.resume is not None and self.resume.snapshot.training_state is not None and exact_resume_blocker(venv) is None
+        )
         if self.resume is not None and not restored_later and load_roll_in_state(self.roll_in, self.resume.run.roll_in):
             print(f"Roll-in: continuing at horizon {self.roll_in.horizon} ({self.roll_in.guide_steps} guide steps so far).")
         elif self.roll_in.start is None and not restored_later:
