@@ -85,6 +85,8 @@ def make_parser() -> argparse.ArgumentParser:
                              "e.g. team_park=R0 (=default: no variant)")
     report.add_argument("--env", nargs="+", default=None, metavar="ENV",
                         help="report only these envs' runs (tables and PNGs), e.g. formation-32-0.05")
+    report.add_argument("--variant", nargs="+", default=None, metavar="NAME",
+                        help="report only these variants' runs (after --rename-variant), e.g. one preset of a grid")
 
     archive = sub.add_parser("archive", help="copy a benchmark folder's summaries and curves (no models) to commit them")
     archive.add_argument("bench", help="benchmark folder")
@@ -162,7 +164,7 @@ def main(argv: Optional[Sequence[str]] = None) -> Any:
         report = write_report(args.bench, args.output, reps=args.reps, plots=not args.no_plots, argv=argv,
                               curve_metrics=args.curve_metric, score=args.score,
                               bar_metrics=args.bar_metric, variant_names=dict(args.rename_variant),
-                              envs=args.env)
+                              envs=args.env, variants=args.variant)
         print(report["markdown"])
         files = report["files"]
         print(f"Wrote {files['csv']}, {files['markdown']}" + "".join(f", {p}" for p in files["plots"]))

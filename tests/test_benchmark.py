@@ -226,6 +226,12 @@ def test_report_draws_final_metrics_per_variant_as_bars_like_fig7(tmp_path):
         "formation-32-0.05"}
     with pytest.raises(ValueError, match="No finished run of 'formation-32-0.5'; the runs are of: formation-32-0.05, formation-64"):
         benchmark.main(["report", bench, park, "--no-plots", "--rename-variant", "team_park=R2", "--env", "formation-32-0.5"])
+    # --variant keeps one preset of a grid of several (after renaming), here the other grid's runs as R2 and R1
+    out = benchmark.main(["report", bench, park, "-o", str(tmp_path / "r4"), "--reps", "200", "--no-plots",
+                          "--rename-variant", "team_park=R2", "--env", "formation-32-0.05", "--variant", "R2", "R1"])
+    assert {r.row["variant"] for r in out["runs"]} == {"R1", "R2"} and "R0" not in out["markdown"]
+    with pytest.raises(ValueError, match="No finished run of variant 'R5'; the runs' variants are: R0, R1, team_park"):
+        benchmark.main(["report", bench, park, "--no-plots", "--env", "formation-32-0.05", "--variant", "R5"])
     with pytest.raises(SystemExit):
         benchmark.main(["report", bench, "--rename-variant", "team_park"])
 

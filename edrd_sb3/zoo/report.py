@@ -88,7 +88,10 @@ def find_runs(bench: str) -> List[Run]:
 
 
 def find_runs_in(
-    benches: Sequence[str], variant_names: Optional[Mapping[str, str]] = None, envs: Optional[Sequence[str]] = None
+    benches: Sequence[str],
+    variant_names: Optional[Mapping[str, str]] = None,
+    envs: Optional[Sequence[str]] = None,
+    variants: Optional[Sequence[str]] = None,
 ) -> List[Run]:
     """
     The finished runs of several benchmark folders (e.g. an archive in the repo and this week's new seeds)
@@ -97,7 +100,8 @@ def find_runs_in(
     :param variant_names: old -> new variant name, for runs of one setting that two grids named apart
         (e.g. ``team_park`` of one grid is ``R0`` of the Fig. 7 grid)
     :param envs: only the runs of these envs (:func:`runs_of_envs`); the others are not compared either
-    :raises ValueError: when two folders hold the same run (env, algo, method, seed)
+    :param variants: only the runs of these variants (after renaming), e.g. one preset of a grid of several
+    :raises ValueError: when two folders hold the same run (env, algo, method, seed), or a variant has no run
     :raises FileNotFoundError: when none of the folders holds a finished run
     """
     found = [(bench, run) for bench in benches for run in find_runs(bench)]
@@ -106,12 +110,19 @@ def find_runs_in(
     if envs:  # before the duplicate check: other envs' runs are not compared
         wanted = {id(run) for run in runs_of_envs([run for _, run in found], envs)}
         found = [(bench, run) for bench, run in found if id(run) in wanted]
+    for _, run in found:
+        run.row["variant"] = (variant_names or {}).get(run.row["variant"], run.row["variant"])
+    if variants:
+        missing = sorted(set(variants) - {run.row["variant"] for _, run in found})
+        if missing:
+            have = ", ".join(sorted({str(run.row["variant"]) for _, run in found}))
+            raise ValueError(f"No finished run of variant {', '.join(map(repr, missing))}; the runs' variants are: {have}.")
+        found = [(bench, run) for bench, run in found if run.row["variant"] in variants]
     runs: List[Run] = []
     seen: Dict[Tuple[Any, ...], str] = {}
     for bench, run in found:
         if len(benches) > 1:
             run.row["run_folder"] = os.path.join(bench, run.row["run_folder"])
-        run.row["variant"] = (variant_names or {}).get(run.row["variant"], run.row["variant"])
         key = (run.row["env"], run.row["algo"], run.method, run.row["seed"])
         if key in seen:
             renamed = " (or rename that variant to a name the other folder does not use)" if variant_names else ""
@@ -557,7 +568,7 @@ def _save_figure(plt: Any, fig: Any, path: str) -> str:
 def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None, reps: int = 10_000, plots: bool = True,
                  argv: Sequence[str] = (), curve_metrics: Sequence[str] = (), score: Optional[str] = None,
                  bar_metrics: Sequence[str] = (), variant_names: Optional[Mapping[str, str]] = None,
-                 envs: Optional[Sequence[str]] = None) -> Dict[str, Any]:
+                 envs: Optional[Sequence[str]] = None, variants: Optional[Sequence[str]] = None) -> Dict[str, Any]:
     """
     Write ``runs.csv``, ``report.md`` and the PNGs into ``out_dir`` (default: the first benchmark folder).
 
@@ -568,13 +579,14 @@ def write_report(bench: Union[str, Sequence[str]], out_dir: Optional[str] = None
     :param bar_metrics: env metrics to draw per variant and reward as bars (:func:`plot_variant_bars`, Fig. 7)
     :param variant_names: old -> new variant name (:func:`find_runs_in`)
     :param envs: report only the runs of these envs (tables and PNGs); default every env found
+    :param variants: report only the runs of these variants (after ``variant_names``); default every variant
     :return: the files written and the runs found
     """
     from edrd_sb3.core.atomic import atomic_write_text
     from edrd_sb3.zoo.experiment import git_commit
 
     benches = [bench] if isinstance(bench, str) else list(bench)
-    runs = find_runs_in(benches, variant_names, envs)
+    runs = find_runs_in(benches, variant_names, envs, variants)
     out_dir = out_dir or benches[0]
     os.makedirs(out_dir, exist_ok=True)
     command = shlex.join(["python", "-m", "edrd_sb3.benchmark", *argv]) if argv else (
