@@ -167,6 +167,33 @@ def test_report_statistics_over_an_env_metric(tmp_path):
     assert markdown.count("| method | seeds |") == 1
 
 
+def test_report_compares_mechanisms_with_a_chosen_baseline(tmp_path, capsys, monkeypatch):
+    """--baseline 'team + team': a grid without EDRD (demonstration mechanisms) gets P(mechanism > MAPPO + team)."""
+    bench = str(tmp_path / "bench")
+    for seed, (team, kick, bc) in enumerate([(0.0, 0.8, 0.0), (0.0, 0.9, 0.4), (0.0, 0.0, 0.0)]):
+        for variant, success in (("team", team), ("kick", kick), ("bc", bc)):
+            cell = bm.Cell("formation-32-0.05", "rmappo", "team", bm.Variant(variant), seed)
+            fake_run(bench, cell, 50.0, 40.0)
+            paths = RunPaths(os.path.join(bench, cell.name, "rmappo", "formation-32-0.05_1"), "formation-32-0.05")
+            summary = yaml.safe_load(open(paths.summary))
+            summary["final_metrics"]["success"] = {"mean": success, "std": 0.5}
+            open(paths.summary, "w").write(yaml.safe_dump(summary))
+    out = benchmark.main(["report", bench, "--score", "success", "--baseline", "team + team", "--no-plots", "--reps", "200"])
+    markdown = out["markdown"]
+    assert "P(X > team + team) [95% CI]" in markdown and "P(EDRD > X)" not in markdown
+    rows = {line.split(" | ")[0][2:]: line.split(" | ") for line in markdown.splitlines() if line.startswith("| team + ") and " | 3 (0,1,2) | " in line}
+    # kick beats the baseline's 0 on 2 of 3 seeds and ties on one: 6 of 9 pairs won, 3 tied (counted half)
+    assert float(rows["team + kick"][4].split(" [")[0]) == pytest.approx((6 + 3 * 0.5) / 9, abs=0.005)
+    assert float(rows["team + bc"][4].split(" [")[0]) == pytest.approx((3 + 6 * 0.5) / 9, abs=0.005)
+    assert rows["team + team"][4] == "–"
+    monkeypatch.setattr(sys, "argv", ["benchmark", "report", bench, "--score", "success", "--baseline", "team", "--no-plots"])
+    with pytest.raises(SystemExit) as exit_info:
+        benchmark.cli()
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert "--baseline 'team' is no method of these runs; they have: team + bc, team + kick, team + team" in err
+
+
 @pytest.mark.slow
 def test_report_draws_final_metrics_per_variant_as_bars_like_fig7(tmp_path):
     """--bar-metric success formation_loss: the paper's Fig. 7 (reward presets along x, one bar per reward)."""
