@@ -1,12 +1,15 @@
 """Warm start: behaviour cloning learns the expert's actions; the value warm-up leaves the policy alone."""
 
+from types import SimpleNamespace
+
+import numpy as np
 import pytest
 import torch as th
 from sb3_contrib import RecurrentPPO
 from stable_baselines3 import PPO
 
 from edrd_sb3 import EDRDRewardWrapper, make_vec_env
-from edrd_sb3.sb3.behavior_cloning import CriticWarmupCallback, behavior_clone
+from edrd_sb3.sb3.behavior_cloning import CriticWarmupCallback, behavior_clone, split_by_episode
 from edrd_sb3.sb3.internals import critic_modules
 
 
@@ -37,6 +40,19 @@ def test_cloning_learns_the_expert_actions(spread_venv, spread_demos):
     model = PPO("MlpPolicy", spread_venv, n_steps=16, batch_size=32, seed=0, device="cpu")
     result = behavior_clone(model, spread_demos, epochs=30, seed=0)
     assert result.val_accuracy > result.val_accuracy_before + 0.1 and result.val_accuracy > 0.3
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_a_few_episodes_keep_their_pairs_for_the_cloning(seed):
+    """64 collected steps on formation are one expert episode and a 2-step tail: whichever the seed,
+    the cloning trains on the episode; two full episodes hold none out rather than half."""
+    episode_and_tail = SimpleNamespace(episode=np.repeat([0, 1], [62, 2]))
+    split = split_by_episode(episode_and_tail, val_fraction=0.1, seed=seed)
+    assert split["train"].sum() == 62 and split["val"].sum() == 2
+    two_episodes = SimpleNamespace(episode=np.repeat([0, 1], [30, 30]))
+    assert split_by_episode(two_episodes, val_fraction=0.1, seed=seed)["train"].all()
+    many = SimpleNamespace(episode=np.repeat(np.arange(20), 5))
+    assert split_by_episode(many, val_fraction=0.1, seed=seed)["val"].sum() == 10
 
 
 @pytest.mark.parametrize("algo", [PPO, RecurrentPPO])

@@ -54,7 +54,9 @@ class BCResult:
     val_accuracy_before: Optional[float]
 
     def summary(self) -> str:
-        if self.val_accuracy is not None:
+        if self.n_val == 0:
+            held = "no held-out episode"
+        elif self.val_accuracy is not None:
             held = f"held-out action accuracy {self.val_accuracy_before:.3f} -> {self.val_accuracy:.3f}"
         else:
             held = f"held-out action error {self.val_error:.3f}"
@@ -62,15 +64,25 @@ class BCResult:
 
 
 def split_by_episode(demos: Demonstrations, val_fraction: float, seed: int = 0) -> Dict[str, np.ndarray]:
-    """Row masks ``train``/``val``: whole episodes are held out, so held-out pairs are unseen situations."""
+    """
+    Row masks ``train``/``val``: whole episodes are held out, so held-out pairs are unseen situations.
+
+    With too few episodes for ``val_fraction`` of them to round to one, a single episode is held out
+    only if it holds at most ``val_fraction`` of the rows (e.g. the short tail of a collection), else
+    none: holding out one of two episodes would take half the demonstrations, or nearly all of them,
+    from the cloning.
+    """
     episodes = np.unique(demos.episode)
     rng = np.random.default_rng(seed)
     n_val = int(round(val_fraction * len(episodes)))
-    if val_fraction > 0 and len(episodes) > 1:
-        n_val = min(max(n_val, 1), len(episodes) - 1)
+    if val_fraction <= 0 or len(episodes) < 2:
+        val_episodes = episodes[:0]
+    elif n_val >= 1:
+        val_episodes = rng.choice(episodes, size=min(n_val, len(episodes) - 1), replace=False)
     else:
-        n_val = 0
-    val_episodes = rng.choice(episodes, size=n_val, replace=False)
+        lengths = np.array([np.sum(demos.episode == episode) for episode in episodes])
+        small = episodes[lengths <= val_fraction * len(demos.episode)]
+        val_episodes = rng.choice(small, size=1) if len(small) else small
     val = np.isin(demos.episode, val_episodes)
     return {"train": ~val, "val": val}
 
