@@ -88,9 +88,9 @@ def make_parser() -> argparse.ArgumentParser:
     report.add_argument("--variant", nargs="+", default=None, metavar="NAME",
                         help="report only these variants' runs (after --rename-variant), e.g. one preset of a grid")
 
-    report.add_argument("--baseline", default=None, metavar="METHOD",
-                        help="compare every method with this one as P(X > METHOD) instead of P(EDRD > X), "
-                             "e.g. 'team + team' (a method is 'reward + variant', as the table names it)")
+    report.add_argument("--baseline", nargs="+", default=(), metavar="METHOD",
+                        help="compare every method with these, one P(X > METHOD) column each, instead of P(EDRD > X), "
+                             "e.g. 'team + team' 'team + bc' (a method is 'reward + variant', as the table names it)")
 
     archive = sub.add_parser("archive", help="copy a benchmark folder's summaries and curves (no models) to commit them")
     archive.add_argument("bench", help="benchmark folder")
@@ -168,7 +168,7 @@ def main(argv: Optional[Sequence[str]] = None) -> Any:
         report = write_report(args.bench, args.output, reps=args.reps, plots=not args.no_plots, argv=argv,
                               curve_metrics=args.curve_metric, score=args.score,
                               bar_metrics=args.bar_metric, variant_names=dict(args.rename_variant),
-                              envs=args.env, variants=args.variant, baseline=args.baseline)
+                              envs=args.env, variants=args.variant, baselines=args.baseline)
         print(report["markdown"])
         files = report["files"]
         print(f"Wrote {files['csv']}, {files['markdown']}" + "".join(f", {p}" for p in files["plots"]))

@@ -168,7 +168,8 @@ def test_report_statistics_over_an_env_metric(tmp_path):
 
 
 def test_report_compares_mechanisms_with_a_chosen_baseline(tmp_path, capsys, monkeypatch):
-    """--baseline 'team + team': a grid without EDRD (demonstration mechanisms) gets P(mechanism > MAPPO + team)."""
+    """--baseline 'team + team' 'team + bc': a grid without EDRD (demonstration mechanisms) gets P(mechanism > MAPPO +
+    team) and P(mechanism > the BC warm start), the two a mechanism must beat."""
     bench = str(tmp_path / "bench")
     for seed, (team, kick, bc) in enumerate([(0.0, 0.8, 0.0), (0.0, 0.9, 0.4), (0.0, 0.0, 0.0)]):
         for variant, success in (("team", team), ("kick", kick), ("bc", bc)):
@@ -178,14 +179,18 @@ def test_report_compares_mechanisms_with_a_chosen_baseline(tmp_path, capsys, mon
             summary = yaml.safe_load(open(paths.summary))
             summary["final_metrics"]["success"] = {"mean": success, "std": 0.5}
             open(paths.summary, "w").write(yaml.safe_dump(summary))
-    out = benchmark.main(["report", bench, "--score", "success", "--baseline", "team + team", "--no-plots", "--reps", "200"])
+    out = benchmark.main(["report", bench, "--score", "success", "--baseline", "team + team", "team + bc", "--no-plots",
+                          "--reps", "200"])
     markdown = out["markdown"]
-    assert "P(X > team + team) [95% CI]" in markdown and "P(EDRD > X)" not in markdown
+    assert "| P(X > team + team) [95% CI] | P(X > team + bc) [95% CI] |" in markdown and "P(EDRD > X)" not in markdown
     rows = {line.split(" | ")[0][2:]: line.split(" | ") for line in markdown.splitlines() if line.startswith("| team + ") and " | 3 (0,1,2) | " in line}
     # kick beats the baseline's 0 on 2 of 3 seeds and ties on one: 6 of 9 pairs won, 3 tied (counted half)
     assert float(rows["team + kick"][4].split(" [")[0]) == pytest.approx((6 + 3 * 0.5) / 9, abs=0.005)
     assert float(rows["team + bc"][4].split(" [")[0]) == pytest.approx((3 + 6 * 0.5) / 9, abs=0.005)
     assert rows["team + team"][4] == "–"
+    # against the BC warm start (0, 0.4, 0): kick's 0.8 and 0.9 win all 6 of their pairs, its 0 ties 2 and loses 1
+    assert float(rows["team + kick"][5].split(" [")[0]) == pytest.approx((6 + 2 * 0.5) / 9, abs=0.005)
+    assert rows["team + bc"][5] == "–"
     monkeypatch.setattr(sys, "argv", ["benchmark", "report", bench, "--score", "success", "--baseline", "team", "--no-plots"])
     with pytest.raises(SystemExit) as exit_info:
         benchmark.cli()
