@@ -53,7 +53,8 @@ def test_smoke_run_writes_every_file(tmp_path, tiny_demos):
     assert os.path.isfile(paths.checkpoint_discriminator(2 * ROLLOUT))
     assert os.path.isfile(paths.checkpoint_vecnormalize(2 * ROLLOUT))
     assert summary["num_timesteps"] == 4 * ROLLOUT and summary["interrupted"] is None
-    assert 0.0 <= summary["bc_val_accuracy"] <= 1.0 and np.isfinite(summary["final_mean_team_return"])
+    # 50 steps are two spread episodes: neither is held out (it would halve the cloning), so no accuracy is measured
+    assert summary["bc_val_accuracy"] is None and np.isfinite(summary["final_mean_team_return"])
     config = yaml.safe_load(open(paths.config))
     assert config["n_envs"] == 2 and config["edrd"]["n_updates"] == 2 and config["n_demos"] == 1000
     assert "edrd_sb3.train" in open(paths.command).read()
