@@ -39,8 +39,9 @@ def central_env(state_info=True, n_envs=2, env_kwargs=SPREAD, vec_backend="batch
 
 @pytest.fixture(scope="module")
 def tiny_demos(tmp_path_factory):
+    """Six spread episodes: enough that the BC warm start holds one out and reports its accuracy."""
     path = tmp_path_factory.mktemp("demos") / "spread.npz"
-    return save_demonstrations(str(path), collect_demonstrations("spread", 50, seed=0, progress=False))
+    return save_demonstrations(str(path), collect_demonstrations("spread", 150, seed=0, progress=False))
 
 
 @pytest.mark.parametrize("vec_backend", ["batched", "supersuit"])
