@@ -2,15 +2,15 @@ algo: rmappo
 attempts: 1
 env: formation-32-0.05
 executor: local
-final_mean_team_return: -3.5
+final_mean_team_return: -1.9
 n_demos: null
 reward: team
 run_folder: /work/bench/demos_formation32_R2_600k/formation-32-0.05-rmappo-team-bc-s1/rmappo/formation-32-0.05_1
 seed: 1
 status: done
-updated: '2026-12-25T09:40:01Z'
+updated: '2026-12-25T13:35:34Z'
 variant: bc
 variant_args:
 - --bc-epochs
 - '100'
-wall_time_s: 723.7
+wall_time_s: 139.4

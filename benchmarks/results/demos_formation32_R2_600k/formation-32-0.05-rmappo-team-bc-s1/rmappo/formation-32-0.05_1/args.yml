@@ -20,6 +20,7 @@ expert: null
 final_eval_episodes: 100
 final_eval_maps: each
 final_eval_train_maps: true
+heartbeat_grace: 300
 hyperparams: []
 imports: []
 log_folder: /work/bench/demos_formation32_R2_600k/formation-32-0.05-rmappo-team-bc-s1
@@ -43,4 +44,5 @@ study_name: null
 tensorboard_log: null
 top_frac: null
 trained_agent: null
+vec_backend: batched
 verbose: 0

@@ -17,6 +17,8 @@ demo_loss:
 edrd:
   batch_size: 256
   bonus_coef: 0.0
+  bonus_decay: constant
+  bonus_until: 1.0
   buffer_size: 200000
   dead_expert_pairs: keep
   dead_shares: redistribute

@@ -1,7 +1,7 @@
 algo: rmappo
-bc_val_accuracy: 0.8440860215053764
-best_mean_team_return: -2.0
-commit: c60fc4d
+bc_val_accuracy: 1.0
+best_mean_team_return: 1.0
+commit: a1e7b8a
 env: formation-32-0.05
 env_kwargs_resolved:
   collision_penalty: 10.0
@@ -23,59 +23,60 @@ env_kwargs_resolved:
   seed: 0
   starts: null
   view_size: 9
+exact_resume: true
 final_eval_env_kwargs:
   map_pool: eval
   park_on_goal: true
   reward_preset: R2
 final_eval_episodes: 100
 final_eval_maps: each
-final_mean_team_return: -3.5
+final_mean_team_return: -1.9
 final_metrics:
   agents_on_goal:
-    mean: 0.0
-    std: 0.0
+    mean: 1.13
+    std: 1.035905401086412
   collision:
-    mean: 0.35
-    std: 0.4769696007084728
+    mean: 0.32
+    std: 0.46647615158762396
   collisions:
-    mean: 0.35
-    std: 0.4769696007084728
+    mean: 0.32
+    std: 0.46647615158762396
   ep_length:
-    mean: 85.63
-    std: 57.88620820195428
+    mean: 87.34
+    std: 50.55456853737355
   formation_loss:
-    mean: 4.153329868326758
-    std: 3.0396180123894334
+    mean: 4.767097030370292
+    std: 3.166371247053064
   makespan:
-    mean: 85.63
-    std: 57.88620820195428
+    mean: 87.34
+    std: 50.55456853737355
   mean_goal_distance:
-    mean: 45.89333333333334
-    std: 7.48106944226559
+    mean: 20.38666666666667
+    std: 20.274654127752708
   mean_step_reward:
-    mean: -0.8944984107963648
-    std: 1.4602167161927284
+    mean: -0.5841759734520278
+    std: 1.2896783978940451
   success:
-    mean: 0.0
-    std: 0.0
+    mean: 0.13
+    std: 0.33630343441600474
   train_maps_collision:
-    mean: 0.27
-    std: 0.4439594576084623
+    mean: 0.22
+    std: 0.4142463035441596
   train_maps_success:
-    mean: 0.0
-    std: 0.0
+    mean: 0.22
+    std: 0.41424630354415964
   train_maps_team_return:
-    mean: -2.7
-    std: 4.439594576084623
-final_std_team_return: 4.769696007084728
-final_train_maps_team_return: -2.7
+    mean: 0.0
+    std: 6.6332495807108
+final_std_team_return: 6.433506042586733
+final_train_maps_team_return: 0.0
 interrupted: null
 model: /work/bench/demos_formation32_R2_600k/formation-32-0.05-rmappo-team-bc-s1/rmappo/formation-32-0.05_1/formation-32-0.05.zip
 n_timesteps: 600000
 num_timesteps: 603648
+process_wall_time_s: 139.4
 reward: team
 run_folder: /work/bench/demos_formation32_R2_600k/formation-32-0.05-rmappo-team-bc-s1/rmappo/formation-32-0.05_1
 seed: 1
-sitting_wall_time_s: 723.7
-timesteps_per_s: 834.2
-wall_time_s: 723.7
+timesteps_per_s: 4329.5
+wall_time_s: 139.4

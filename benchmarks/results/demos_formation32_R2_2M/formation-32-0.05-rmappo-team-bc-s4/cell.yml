@@ -1,0 +1,16 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: -1.0
+n_demos: null
+reward: team
+run_folder: /work/bench/demos_formation32_R2_2M/formation-32-0.05-rmappo-team-bc-s4/rmappo/formation-32-0.05_1
+seed: 4
+status: done
+updated: '2026-12-25T13:39:54Z'
+variant: bc
+variant_args:
+- --bc-epochs
+- '100'
+wall_time_s: 456.9

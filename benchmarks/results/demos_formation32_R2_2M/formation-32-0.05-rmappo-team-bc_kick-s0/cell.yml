@@ -1,0 +1,18 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 4.5
+n_demos: null
+reward: team
+run_folder: /work/bench/demos_formation32_R2_2M/formation-32-0.05-rmappo-team-bc_kick-s0/rmappo/formation-32-0.05_1
+seed: 0
+status: done
+updated: '2026-12-25T14:12:20Z'
+variant: bc_kick
+variant_args:
+- --bc-epochs
+- '100'
+- -params
+- demo_loss.coef:1.0
+wall_time_s: 797.3

@@ -1,0 +1,16 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 7.5
+n_demos: null
+reward: team
+run_folder: /work/bench/demos_formation32_R2_2M/formation-32-0.05-rmappo-team-kick-s3/rmappo/formation-32-0.05_1
+seed: 3
+status: done
+updated: '2026-12-25T13:07:12Z'
+variant: kick
+variant_args:
+- -params
+- demo_loss.coef:1.0
+wall_time_s: 529.2

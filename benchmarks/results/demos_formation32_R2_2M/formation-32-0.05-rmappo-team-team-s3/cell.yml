@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: -0.3
+n_demos: null
+reward: team
+run_folder: /work/bench/demos_formation32_R2_2M/formation-32-0.05-rmappo-team-team-s3/rmappo/formation-32-0.05_1
+seed: 3
+status: done
+updated: '2026-12-25T13:23:22Z'
+variant: team
+variant_args: []
+wall_time_s: 470.5

@@ -1,0 +1,14 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 0.0
+n_demos: null
+reward: team
+run_folder: /work/bench/demos_formation32_R2_600k/formation-32-0.05-rmappo-team-team-s1/rmappo/formation-32-0.05_1
+seed: 1
+status: done
+updated: '2026-12-25T14:13:34Z'
+variant: team
+variant_args: []
+wall_time_s: 173.4

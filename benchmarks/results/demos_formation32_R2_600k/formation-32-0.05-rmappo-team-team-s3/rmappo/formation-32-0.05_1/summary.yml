@@ -1,0 +1,81 @@
+algo: rmappo
+best_mean_team_return: 0.0
+commit: 2ebf2ce
+env: formation-32-0.05
+env_kwargs_resolved:
+  collision_penalty: 10.0
+  end_on_collision: true
+  formation: null
+  formation_coef: 0.5
+  goal_reward: 10.0
+  goals: null
+  map_pool: train
+  map_size: 32
+  maps: null
+  max_steps: null
+  n_agents: 3
+  n_maps: 100
+  obstacle_density: 0.05
+  park_on_goal: true
+  render_mode: null
+  reward_preset: R2
+  seed: 0
+  starts: null
+  view_size: 9
+exact_resume: true
+final_eval_env_kwargs:
+  map_pool: eval
+  park_on_goal: true
+  reward_preset: R2
+final_eval_episodes: 100
+final_eval_maps: each
+final_mean_team_return: -0.2
+final_metrics:
+  agents_on_goal:
+    mean: 0.0
+    std: 0.0
+  collision:
+    mean: 0.02
+    std: 0.13999999999999999
+  collisions:
+    mean: 0.02
+    std: 0.13999999999999999
+  ep_length:
+    mean: 126.3
+    std: 12.681876832708948
+  formation_loss:
+    mean: 7.890423591650951
+    std: 1.7661078407304847
+  makespan:
+    mean: 126.3
+    std: 12.681876832708948
+  mean_goal_distance:
+    mean: 34.20666666666666
+    std: 5.924671580208757
+  mean_step_reward:
+    mean: -0.009684684684684686
+    std: 0.08386457162880274
+  success:
+    mean: 0.0
+    std: 0.0
+  train_maps_collision:
+    mean: 0.0
+    std: 0.0
+  train_maps_success:
+    mean: 0.0
+    std: 0.0
+  train_maps_team_return:
+    mean: 0.0
+    std: 0.0
+final_std_team_return: 1.4000000000000004
+final_train_maps_team_return: 0.0
+interrupted: null
+model: /work/bench/demos_formation32_R2_600k/formation-32-0.05-rmappo-team-team-s3/rmappo/formation-32-0.05_1/formation-32-0.05.zip
+n_timesteps: 600000
+num_timesteps: 603648
+process_wall_time_s: 149.1
+reward: team
+run_folder: /work/bench/demos_formation32_R2_600k/formation-32-0.05-rmappo-team-team-s3/rmappo/formation-32-0.05_1
+seed: 3
+timesteps_per_s: 4049.1
+wall_time_s: 149.1
