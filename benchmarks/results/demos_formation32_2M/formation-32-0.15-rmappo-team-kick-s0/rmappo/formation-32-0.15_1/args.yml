@@ -1,0 +1,47 @@
+agent_types: null
+algo: rmappo
+all_episodes: false
+bc_epochs: null
+conf_file: null
+continues_run: null
+demos: null
+device: auto
+enqueue_default: false
+env: formation-32-0.15
+env_kwargs:
+- park_on_goal:True
+env_kwargs_items:
+- park_on_goal:True
+eval_episodes: 10
+eval_freq: 100000
+expert: null
+final_eval_episodes: 100
+final_eval_maps: each
+final_eval_train_maps: true
+heartbeat_grace: 300
+hyperparams:
+- demo_loss.coef:1.0
+imports: []
+log_folder: /work/bench/demos_formation32_2M/formation-32-0.15-rmappo-team-kick-s0
+min_return: null
+n_envs: null
+n_evaluations: 10
+n_startup_trials: 5
+n_timesteps: null
+n_trials: 20
+num_cpus: 0
+num_threads: 1
+optimize_hyperparameters: false
+progress: false
+pruner: median
+reward: team
+sampler: tpe
+save_freq: 500000
+seed: 0
+storage: null
+study_name: null
+tensorboard_log: null
+top_frac: null
+trained_agent: null
+vec_backend: batched
+verbose: 0
