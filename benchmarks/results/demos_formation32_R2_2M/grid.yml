@@ -45,3 +45,10 @@ variants:
   name: bc_kick
   rewards:
   - team
+- args:
+  - -params
+  - roll_in.enabled:True
+  - demo_loss.coef:1.0
+  name: rollin_kick
+  rewards:
+  - team

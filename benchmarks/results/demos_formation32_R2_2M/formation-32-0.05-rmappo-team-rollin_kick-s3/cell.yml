@@ -1,0 +1,17 @@
+algo: rmappo
+attempts: 1
+env: formation-32-0.05
+executor: local
+final_mean_team_return: 6.3
+n_demos: null
+reward: team
+run_folder: /work/bench/demos_formation32_R2_2M/formation-32-0.05-rmappo-team-rollin_kick-s3/rmappo/formation-32-0.05_1
+seed: 3
+status: done
+updated: '2026-12-25T15:00:50Z'
+variant: rollin_kick
+variant_args:
+- -params
+- roll_in.enabled:True
+- demo_loss.coef:1.0
+wall_time_s: 500.7
