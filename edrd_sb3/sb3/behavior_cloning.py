@@ -72,7 +72,7 @@ def split_by_episode(demos: Demonstrations, val_fraction: float, seed: int = 0) 
     none: holding out one of two episodes would take half the demonstrations, or nearly all of them,
     from the cloning.
     """
-    episodes = np.unique(demos.episode)
+    episodes, lengths = np.unique(demos.episode, return_counts=True)
     rng = np.random.default_rng(seed)
     n_val = int(round(val_fraction * len(episodes)))
     if val_fraction <= 0 or len(episodes) < 2:
@@ -80,7 +80,6 @@ def split_by_episode(demos: Demonstrations, val_fraction: float, seed: int = 0) 
     elif n_val >= 1:
         val_episodes = rng.choice(episodes, size=min(n_val, len(episodes) - 1), replace=False)
     else:
-        lengths = np.array([np.sum(demos.episode == episode) for episode in episodes])
         small = episodes[lengths <= val_fraction * len(demos.episode)]
         val_episodes = rng.choice(small, size=1) if len(small) else small
     val = np.isin(demos.episode, val_episodes)

@@ -5,7 +5,7 @@ the variant and its declared ``n_demos`` from the cell's ``cell.yml`` when there
 over seeds, on one score per run: the final evaluation's mean true team return, or one of its env metrics
 (``score="success"``, ``"win_rate"``): the mean and the interquartile
 mean (IQM) with 95% stratified-bootstrap confidence intervals, and the probability of improvement
-P(EDRD > X) (Mann-Whitney; P(X > baseline) for a chosen baseline method instead), all from ``rliable.library`` / ``rliable.metrics``. Beside them, how fast a
+P(EDRD > X) (Mann-Whitney; P(X > baseline) for chosen baseline methods instead), all from ``rliable.library`` / ``rliable.metrics``. Beside them, how fast a
 method learns: the mean of each run's periodic evaluations over the evaluation times all runs of the table
 share (the area under its learning curve divided by the budget), mean ± std over seeds.
 """
@@ -254,14 +254,25 @@ def method_statistics(
             "iqm_ci": intervals[m][:, 1]}
         for m in matrices
     }
+    for m, poi in improvement_probabilities(scores, references, reps, seed, improvement).items():
+        stats[m].update(poi)
+    return stats
+
+
+def improvement_probabilities(
+    scores: Dict[str, np.ndarray], references: Mapping[str, str], reps: int = 10_000, seed: int = 0,
+    improvement: bool = False,
+) -> Dict[str, Dict[str, Any]]:
+    """Method -> ``poi``, P(reference > method), and its 95% CI ``poi_ci`` (rliable; P(method > reference) with
+    ``improvement``), for the methods of ``references`` that have scores, as :func:`method_statistics` reports them."""
+    metrics = require("rliable.metrics", "benchmark")
+    matrices = {m: np.asarray(v, dtype=np.float64).reshape(-1, 1) for m, v in scores.items()}
     pairs = {m: [matrices[m], matrices[r]] if improvement else [matrices[r], matrices[m]]
              for m, r in references.items() if m in matrices and r in matrices}
-    if pairs:
-        poi, poi_ci = _interval_estimates(pairs, metrics.probability_of_improvement, reps, seed)
-        for m in pairs:
-            stats[m]["poi"] = float(np.squeeze(poi[m]))
-            stats[m]["poi_ci"] = np.squeeze(poi_ci[m])
-    return stats
+    if not pairs:
+        return {}
+    poi, poi_ci = _interval_estimates(pairs, metrics.probability_of_improvement, reps, seed)
+    return {m: {"poi": float(np.squeeze(poi[m])), "poi_ci": np.squeeze(poi_ci[m])} for m in pairs}
 
 
 def guided_runs(runs: Sequence[Run]) -> List[Run]:
@@ -274,7 +285,7 @@ def curve_means(methods: Mapping[str, Sequence[Run]], key: str = "results") -> D
     """
     Method -> each run's mean of ``key`` over the periodic evaluations at the times every run of ``methods``
     has (the learning curve's area divided by its length; higher = learnt sooner), leaving out the
-    :func:`early_curves` (a method with only those gets an empty array); ``{}`` when a run has no curve (the table
+    :func:`guided_runs` (a method with only those gets an empty array); ``{}`` when a run has no curve (the table
     then leaves the column out).
     """
     runs = [r for rs in methods.values() for r in rs]
@@ -366,13 +377,13 @@ def _statistics_table(methods: Mapping[str, Sequence[Run]], score_key: str, curv
     """The mean / IQM / P(EDRD > X) (or one P(X > baseline) per baseline) table of one (env, algo) group, one row
     per method."""
     scores = {m: np.array([r.row[score_key] for r in rs]) for m, rs in methods.items()}
-    if baselines:  # a column per baseline: a mechanism counts only if it beats each (issue 47: team and BC)
+    if baselines:  # a column per baseline: a mechanism counts only if it beats each (MAPPO + team and BC, say)
         comparisons = [(b, baseline_pairs(list(methods), b), True) for b in baselines]
     else:
         reference = reference_method(list(methods))
         comparisons = [(reference, paired_references(list(methods)), False)]
-    columns = [method_statistics(scores, refs, reps=reps, improvement=better) for _, refs, better in comparisons]
-    stats = columns[0]
+    stats = method_statistics(scores, comparisons[0][1], reps=reps, improvement=comparisons[0][2])
+    columns = [stats] + [improvement_probabilities(scores, refs, reps, improvement=better) for _, refs, better in comparisons[1:]]
     versus = " | ".join(f"P(X > {ref}) [95% CI]" if better else f"P({ref} > X) [95% CI]" if ref else "P(EDRD > X)"
                         for ref, _, better in comparisons)
     speed = curve_means(methods, curve_key)
@@ -382,7 +393,7 @@ def _statistics_table(methods: Mapping[str, Sequence[Run]], score_key: str, curv
         s = stats[method]
         pois = []
         for (ref, refs, _), column in zip(comparisons, columns):
-            c = column[method]
+            c = column.get(method, {})
             poi = _ci(c["poi"], c["poi_ci"]) if "poi" in c else "–"
             if "poi" in c and refs[method] != ref:
                 poi += f" vs {refs[method]}"
@@ -390,7 +401,9 @@ def _statistics_table(methods: Mapping[str, Sequence[Run]], score_key: str, curv
         poi = " | ".join(pois)
         wall = np.mean([float(r.row["wall_time_s"] or np.nan) for r in rs])
         seeds = ",".join(str(r.row["seed"]) for r in rs)
-        curve = "" if not speed else f" {speed[method].mean():.2f} ± {speed[method].std():.2f} |" if len(speed[method]) else " – |"
+        curve = ""
+        if speed:
+            curve = f" {speed[method].mean():.2f} ± {speed[method].std():.2f} |" if len(speed[method]) else " – |"
         lines.append(f"| {method} | {s['n']} ({seeds}) | {_ci(s['mean'], s['mean_ci'])} | "
                      f"{_ci(s['iqm'], s['iqm_ci'])} | {poi} |{curve} {wall:.0f} s |")
     runs = [r for rs in methods.values() for r in rs]
