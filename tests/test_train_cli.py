@@ -375,6 +375,21 @@ def test_a_formation_rmappo_run_continued_from_a_checkpoint_equals_the_uninterru
     assert ("guide_timesteps" in again) == roll_in and again.get("guide_timesteps") == whole.get("guide_timesteps")
 
 
+def test_a_roll_in_run_whose_copies_cannot_be_restored_continues_its_schedule_from_roll_in_json(tmp_path, monkeypatch, capsys):
+    """Env copies that cannot be pickled (SMAX keeps its episodes in JAX) do not bring the roll-in schedule back with
+    the training state, so the continued run reads roll_in.json, and its guide keeps playing."""
+    params = ["n_envs:4", "n_steps:48", "batch_size:288", "n_epochs:2", "roll_in.enabled:True", "roll_in.horizon:8"]
+    whole = train.main([
+        "--algo", "rmappo", "--env", "formation-32-0.05", "-n", "3000", "--save-freq", "1152", "-f", str(tmp_path),
+        "--verbose", "0", "--eval-freq", "0", "--final-eval-episodes", "0", "-params", *params,
+    ])
+    monkeypatch.setattr(experiment, "exact_resume_blocker", lambda venv: "its copies keep their episodes outside Python")
+    capsys.readouterr()
+    again = _continue(tmp_path, RunPaths(whole["run_folder"], "formation-32-0.05").checkpoint(1152), final_eval=0)
+    assert "Roll-in: continuing at horizon" in capsys.readouterr().out and again["exact_resume"] is False
+    assert again["guide_timesteps"] > 0
+
+
 def test_an_interruption_during_an_update_saves_no_training_state(tmp_path, tiny_demos, monkeypatch, capsys):
     from stable_baselines3 import PPO
 
