@@ -29,7 +29,9 @@ from edrd_sb3.zoo import report
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 HEAD, WORKER = "127.0.0.2", "127.0.0.3"
 # 2 copies x 3 agents x 32 steps = 192 timesteps per rollout; 10 rollouts: the kill lands mid-cell.
-TRAIN = "-n 1920 --verbose 0 --eval-freq 960 --eval-episodes 2 --final-eval-episodes 3 --save-freq 384 " \
+# long enough that the cell is still training when its node is killed after its first checkpoint: at 1920 steps an
+# idle 2-core machine finished the whole run between that checkpoint and the kill, and the retry had nothing to continue
+TRAIN = "-n 7680 --verbose 0 --eval-freq 1920 --eval-episodes 2 --final-eval-episodes 3 --save-freq 768 " \
         "-params n_envs:2 n_steps:32 batch_size:96 n_epochs:1 edrd.n_updates:2 edrd.batch_size:64"
 TIMING = ("wall_time_s", "timesteps_per_s")
 
